@@ -7,8 +7,9 @@ start-up values, applies the case's parameters and constraints, executes and dum
 results as JSON.  A Fortran crash or hang kills only this process; the parent enforces the timeout.
 
 AVL 3.40 reproduction settings come in the job (see :mod:`avl_io.runner`): ``PLOT_L.LTRFORCE``,
-``CASE_R.VRCOREC/VRCOREW/SRCORE`` and ``trefftz_core=False`` (far-field forces recomputed core-free with
-``AERO`` after the solution, as 3.40's TPFORC has no core).
+``CASE_R.VRCOREC/VRCOREW/SRCORE``, ``trefftz_core=False`` (far-field forces recomputed core-free with
+``AERO`` after the solution, as 3.40's TPFORC has no core) and ``induced_force_derivs=False`` (control and
+design derivatives of the near-field forces without 3.52's ``WV_D``/``WV_G`` term, as 3.40's SFFORC).
 """
 
 from __future__ import annotations
@@ -90,15 +91,7 @@ def _run_case(ovl: Any, case: dict[str, Any], base: dict[str, float], controls: 
     for var, target, value in case.get("constraints", []):
         ovl.set_constraint(_VARS.get(var, var), _TARGETS.get(target, target), float(value))
     ovl.execute_run(tol=float(job.get("tol", 2e-5)))
-    if job.get("settings", {}).get("trefftz_core") is False:
-        # AVL 3.40 has no finite core in the Trefftz plane (3.52's TPFORC applies VRCOREC/VRCOREW there):
-        # recompute the far-field forces from the solved circulation with a zero core, then restore it.
-        saved = {k: float(ovl.get_avl_fort_arr("CASE_R", k)) for k in ("VRCOREC", "VRCOREW")}
-        for k in saved:
-            ovl.set_avl_fort_arr("CASE_R", k, 0.0)
-        ovl.avl.aero()
-        for k, v in saved.items():
-            ovl.set_avl_fort_arr("CASE_R", k, v)
+    _as_avl340_after_solution(ovl, job.get("settings", {}))
 
     nc = len(controls)
     res: dict[str, Any] = {"status": "ok", "mesh": mesh, "controls": controls,
@@ -142,11 +135,41 @@ def _run_case(ovl: Any, case: dict[str, Any], base: dict[str, float], controls: 
             first[name] = int(beg) + 1
         res["first_strip"] = first
     if job.get("eigen"):
-        ovl.execute_eigen_mode_calc()
+        ovl.execute_eigen_mode_calc()  # re-solves (EXEC) before SYSMAT: 3.52's derivatives again
         res["eigenvalues"] = np.asarray(ovl.get_eigenvalues())
+        _as_avl340_after_solution(ovl, job.get("settings", {}))  # B from 3.40's control derivatives
         a, b, _ = ovl.get_system_matrices(in_body_axis=True)
         res["A"], res["B"] = np.asarray(a), np.asarray(b)
     return _plain(res)
+
+
+def _as_avl340_after_solution(ovl: Any, st: dict[str, Any]) -> None:
+    """Recompute the forces (``AERO``) from the solved circulation the way AVL 3.40 does, where asked.
+
+    * ``trefftz_core=False``: 3.40's TPFORC has no finite core (3.52's applies VRCOREC/VRCOREW there), so the
+      far-field forces are recomputed with a zero core, which is then restored.
+    * ``induced_force_derivs=False``: 3.40's SFFORC differentiates the bound-vortex force 2 G (V x l) w.r.t. a
+      control / design variable as ``FGAM_D = 2 GAM_D (Veff x l)`` only; 3.52's SFFORC adds
+      ``2 GAM (VEFF_D x l)`` with ``VEFF_D = WV_D`` (``VV_D`` when ``LNFLD_WV`` is off), the change of the
+      induced velocity at the bound vortex.  Zeroing ``SOLV_R`` ``WV_D/VV_D/WV_G/VV_G`` before ``AERO`` gives
+      3.40's derivatives (``GAM_D``, the Trefftz plane and all undifferentiated forces are unchanged).
+      The arrays are not restored: they are only read by SFFORC and are rebuilt by the next solution.
+    """
+    cores = st.get("trefftz_core") is False
+    derivs = st.get("induced_force_derivs") is False
+    if not (cores or derivs):
+        return
+    saved = {k: float(ovl.get_avl_fort_arr("CASE_R", k)) for k in ("VRCOREC", "VRCOREW")}
+    if cores:
+        for k in saved:
+            ovl.set_avl_fort_arr("CASE_R", k, 0.0)
+    if derivs:
+        for k in ("WV_D", "VV_D", "WV_G", "VV_G"):
+            ovl.set_avl_fort_arr("SOLV_R", k, np.zeros_like(ovl.get_avl_fort_arr("SOLV_R", k)))
+    ovl.avl.aero()
+    if cores:
+        for k, v in saved.items():
+            ovl.set_avl_fort_arr("CASE_R", k, v)
 
 
 def main(argv: list[str]) -> int:

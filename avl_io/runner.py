@@ -13,15 +13,31 @@ Fortran core, double precision).  To reproduce AVL 3.40 the worker (``reference/
   applies the core there);
 * applies parameters before constraints; takes the moment reference / CG of a case from the ``.avl``
   Xref/Yref/Zref unless the case sets ``X_cg``... (AVL start-up behaviour; OptVL alone would take the mass
-  file's CG).
+  file's CG);
+* gives 3.40's control (and design) derivatives of the near-field forces.  3.40's SFFORC (``aero.f``)
+  differentiates the bound-vortex force ``F = 2 GAM (Veff x l)`` w.r.t. a deflection as
+  ``FGAM_D = 2 GAM_D (Veff x l)`` only; 3.52's SFFORC adds ``2 GAM (VEFF_D x l)`` with ``VEFF_D = WV_D``
+  (``VV_D`` without ``LNFLD_WV``), the change of the induced velocity at the bound vortex -- the exact
+  derivative of its forces (it equals a central difference of OptVL's own CL, CX ... to 7 digits).  The worker
+  zeroes ``SOLV_R`` ``WV_D/VV_D/WV_G/VV_G`` after the solution and re-runs ``AERO`` (``GAM_D``, the
+  Trefftz plane and every undifferentiated value are unchanged), and again after the eigenmode
+  calculation's own re-solve, so the B matrix uses them too (``AvlSettings.induced_force_derivs``).
 
-Measured agreement with double-precision AVL 3.40 (``tests/avl_io/test_avl_runner.py``): b737 ~1e-6 on
-totals and stability derivatives; e19 (wake passes the tail) Cma 0.9 %, Cnb 0.15 %, CDff/e 0.01 %;
-vanilla Cma 3.7 %, others < 0.5 %; e19_body (slender body) Cnb 4.7 %, Cma 2.6 %, Cmq 1.9 %, CDff 1.7 %,
-strip cl 0.006 -- the remaining differences are in the core shape itself and in 3.52's body model
-(its body area/volume differ from 3.40's by 0.06 %/0.11 %).  Control derivatives of near-field forces
-differ from 3.40 for some controls (b737 slat CLd01 -6 %, rudder Cld05 -0.8 %; the Trefftz-plane
-CDffd/ed agree to 1e-6), a 3.40 vs 3.52 core difference, not a setting.
+Measured agreement with double-precision AVL 3.40 (``tests/avl_io/test_avl_runner.py``): b737 every ST and
+SB value ~1e-6 (worst non-zero ed04 1.5e-5; control derivatives <= 2.7e-6; B matrix at sysmat.txt's
+4-digit print resolution).  Before the derivative change b737's near-field control derivatives were off
+by CLd01 +6.2 %, Cmd01 -2.0 %, Cnd03 -17 %, Cld05 +0.74 %, CYd03 -1.6 %, Cmd02 -0.51 %, and in SB CXd01
+(-8.5e-4 in 3.40) +1.8e-6, CXd02 of the wrong sign, CZd01 -4.0 % (the Trefftz CDffd/ed were already
+1e-6).  e19 (wake passes the tail) Cma 0.9 %, Cnb 0.15 %, CDff/e 0.01 %; its CL/CZ/Cl control derivatives
+now <= 0.4 %, Cmd01 -4 %, CYd02 +2.5 %, CXd03 -17 %/-1.3 %, the small Cnd02 -44 %/-2.5 % (the core; were
+Cmd01 +15/+21 %, CXd01 -1480/-224 %, Cnd02 +4200/+300 %); vanilla Cma 3.7 %, others < 0.5 %, control
+derivatives <= 1.3 % but CXd03 -8 % (were CXd01 +52 %, Cnd02 +13 %, Cld04 +11 %); e19_body (slender
+body) Cnb 4.7 %, Cma 2.6 %, Cmq 1.9 %, CDff 1.7 %, strip cl 0.006 -- the remaining differences are in
+the core shape itself and in 3.52's body model (its body area/volume differ from 3.40's by 0.06 %/0.11 %).
+A lead on the body residual, measured but not applied: ``CASE_L.LNFLD_WV = True`` (near-field forces with
+the body source+doublet velocity, 3.52's ``WV`` instead of ``VV``) takes e19_body to e19's level on the
+longitudinal values (CDff 1.7 -> 0.09 %, Cma -2.3 -> +0.9 %, Cmq -1.9 -> -0.16 %, CLd01 -0.8 -> +0.07 %)
+but makes Clb +0.7 -> +13.5 % and Cnb +4.7 -> +18 % worse (so it is left off).
 
 Validity: what AVL itself covers -- inviscid, small angles, Prandtl-Glauert Mach < ~0.7.
 
@@ -71,7 +87,9 @@ class AvlSettings:
     """Solver settings for the OptVL worker.  Defaults reproduce AVL 3.40 (see module docstring).
 
     ``None`` leaves OptVL's own default; ``trefftz_core=False`` recomputes the Trefftz plane core-free
-    like 3.40 (``None``/``True``: OptVL's cored Trefftz plane).
+    like 3.40 (``None``/``True``: OptVL's cored Trefftz plane); ``induced_force_derivs=False`` gives 3.40's
+    control/design derivatives of the near-field forces, without 3.52's induced-velocity term
+    ``2 GAM (WV_D x l)`` (``None``/``True``: OptVL's, the exact derivative of its forces).
     """
 
     ltrforce: bool | None = True
@@ -79,12 +97,14 @@ class AvlSettings:
     vrcorew: float | None = 0.5 * math.sqrt(2.0)
     srcore: float | None = 0.75
     trefftz_core: bool | None = False
+    induced_force_derivs: bool | None = False
     tol: float = 2e-5
 
     @classmethod
     def optvl_defaults(cls) -> "AvlSettings":
         """OptVL/AVL 3.52 defaults (no 3.40 emulation)."""
-        return cls(None, None, None, None, None)
+        return cls(ltrforce=None, vrcorec=None, vrcorew=None, srcore=None, trefftz_core=None,
+                   induced_force_derivs=None)
 
 
 @dataclass
@@ -276,7 +296,8 @@ def run(geometry: str | Path | Geometry,
                "tol": settings.tol, "cg_from_geometry": not cg_from_mass,
                "settings": {"ltrforce": settings.ltrforce, "vrcorec": settings.vrcorec,
                             "vrcorew": settings.vrcorew, "srcore": settings.srcore,
-                            "trefftz_core": settings.trefftz_core}}
+                            "trefftz_core": settings.trefftz_core,
+                            "induced_force_derivs": settings.induced_force_derivs}}
         (workdir / "job.json").write_text(json.dumps(job))
         raw = _run_worker(workdir, timeout if timeout is not None else 120.0 + 60.0 * len(run_cases))
         return [_result(r, c, geo) for r, c in zip(raw, run_cases)]

@@ -1,13 +1,18 @@
 """OptVL runner (isolated worker) against double-precision AVL 3.40 (``reference/avl/*/dp``).
 
 Measured residuals and their cause (OptVL 2.5 = AVL 3.52 core, run with 3.40's LTRFORCE, 3.40's Scully
-vortex core mapped onto 3.52's r^4 core with equal peak velocity, and a core-free Trefftz plane):
+vortex core mapped onto 3.52's r^4 core with equal peak velocity, a core-free Trefftz plane, and 3.40's
+control-derivative form of the near-field forces):
 
-* b737: totals, stability and body-axis derivatives, strip and surface forces agree to ~1e-6 (tested at
-  1e-4 relative).  Control derivatives of near-field forces/moments differ for some controls (CLd01 slat
-  -6.2 %, Cnd03 aileron -17 % of a small 1.8e-4, Cmd01 +2 %, Cld05 rudder -0.7 %; CX/CZ control
-  derivatives in SB worse), while the Trefftz-plane CDffd/ed agree to 1e-6: a 3.40 vs 3.52 difference in
-  the force on deflected elements, not a setting.  Tested at the measured level.
+* b737: every ST and SB value -- totals, stability, body-axis and control derivatives -- agrees to ~1e-6
+  (worst non-zero ed04 1.5e-5; control derivatives <= 2.7e-6), tested at 1e-4 relative with an absolute
+  floor 1e-10 for the values that are zero by symmetry/trim; strips and surfaces ~1e-6; the B matrix
+  at sysmat.txt's print resolution.  The near-field control derivatives used to differ (CLd01 slat
+  +6.2 %, Cnd03 aileron -17 % of a small 1.8e-4, Cmd01 -2.0 %, Cld05 rudder +0.74 %, CYd03 -1.6 %; SB
+  CXd01 1.8e-6 instead of -8.5e-4, CXd02 of the wrong sign, CZd01 -4 %) while the Trefftz CDffd/ed agreed
+  to 1e-6.  Cause: 3.52's SFFORC (aero.f) adds the induced-velocity change 2 GAM (WV_D x l) to the force
+  derivative, 3.40's has FGAM_D = 2 GAM_D (V x l) only; the worker zeroes WV_D/VV_D/WV_G/VV_G and re-runs
+  AERO (``AvlSettings.induced_force_derivs=False``, see :mod:`avl_io.runner`).
 * e19 (wing wake passes the tail): Cma +0.9 %, Clb +0.3 %, Cnb +0.15 %, CDff/e 0.01 %, strip cl 5e-5.
 * vanilla: Cma +3.7 %, Xnp -0.45 %, all others < 0.5 % (the two core shapes still differ off the peak).
 * e19_body (slender-body fuselage): Cnb +4.7 %, Cma -2.6 %, Cmq -1.9 %, CDff +1.7 %, strip cl 0.006 --
@@ -69,25 +74,24 @@ def test_all_cases_converge(results):
 
 
 def test_b737_matches_avl340_dp(results):
+    """Every labelled ST and SB value (totals, stability, body-axis and control derivatives) within 1e-4.
+
+    Measured (module docstring): worst non-zero value ed04 1.5e-5 relative, control derivatives <= 2.7e-6.
+    Values that are zero by symmetry or by trim (CYa, Cmtot, CLd03 ...) come out at round-off (<= 2e-14
+    in either code); the absolute floor 1e-10 admits them and is < 4e-6 of the smallest non-zero value
+    (CXd04 = -2.9e-5).
+    """
     res, d = results["b737"]
     st, sb = read_output(d / "st_mrf.txt"), read_output(d / "sb_mrf.txt")
-    scale = {"ST": st, "SB": sb}
+    checked = 0
     for ref, ours in ((st, res.stability), (sb, res.body_axis)):
-        big = max(abs(x) for x in ref.values.values())
         for key, val in ref.values.items():
             if key in ("# control vars", "# design vars"):
                 continue
-            got = ours.values[key]
-            control_row = len(key) > 3 and key[-3] in "dg" and key[-2:].isdigit()
-            if control_row and not key.startswith(("CDff", "ed")):
-                continue  # near-field control derivatives: tested below
-            assert got == pytest.approx(val, rel=1e-4, abs=1e-9 * big), (ref.kind, key)
-    assert scale
-    # near-field control derivatives: the measured 3.40-vs-3.52 residual (module docstring)
-    for key in ("CLd02", "CLd04", "Cmd04", "Cld03", "CYd05", "Cnd05", "Cmd02"):
-        assert _rel(res.stability[key], st[key]) < 6e-3, key
-    for key, bound in {"CLd01": 0.07, "Cmd01": 0.03, "Cnd03": 0.19, "Cld05": 0.01}.items():
-        assert _rel(res.stability[key], st[key]) < bound, key
+            assert ours.values[key] == pytest.approx(val, rel=1e-4, abs=1e-10), (ref.kind, key, ours.values[key], val)
+            checked += 1
+    assert checked > 180 and {"CLd01", "Cnd03", "Cld05", "CDffd02", "ed04"} <= set(st.values)
+    assert {"CXd01", "CZd01", "CXd04"} <= set(sb.values)
     assert res.controls["elevator"] == pytest.approx(read_output(d / "ft_mrf.txt").controls["elevator"], rel=1e-5)
 
 
@@ -225,6 +229,13 @@ def test_eigenvalues_b737(avl_ref):
     theirs = np.array(sorted(ref, key=lambda z: (round(z.real, 4), z.imag)))
     np.testing.assert_allclose(ours, theirs, rtol=2e-3, atol=1e-5)
     assert res.A.shape == (12, 12) and res.B.shape == (12, 5)
+    # B (control columns) from 3.40's control derivatives: equal at sysmat.txt's 4-digit print resolution
+    # (measured 4.2e-4 relative; with 3.52's derivatives the slat/flap u-row entries differ in sign)
+    sm = read_output(avl_ref / "b737/dp/sysmat.txt")
+    big = np.abs(sm.B) > 1e-10
+    np.testing.assert_allclose(res.B[big], np.asarray(sm.B)[big], rtol=1e-3)
+    assert np.abs(res.B[~big]).max() < 1e-12
+    np.testing.assert_allclose(res.A, sm.A, rtol=0, atol=1e-6 * np.abs(sm.A).max())
 
 
 def test_workers_split_cases_in_order(avl_ref):
@@ -237,14 +248,23 @@ def test_workers_split_cases_in_order(avl_ref):
 
 
 def test_design_variable_derivatives(tmp_path):
-    """DESIGN rows (CLg01 ...) equal a central difference of OptVL's own design-variable value (DELDES)."""
+    """DESIGN rows (CLg01 ...): with ``induced_force_derivs=True`` (3.52's exact derivative) they equal a
+    central difference of OptVL's own design-variable value (DELDES); the default (3.40's SFFORC form,
+    ``FGAM_G = 2 GAM_G (V x l)`` without the ``WV_G`` term) differs from it on this twist variable by
+    CLg01 +0.29 %, Cmg01 -16 %, while the Trefftz-plane CDffg01/eg01 are identical."""
     from avl_io.geometry import Design
 
     geo = avl_io.read_geometry(Path(__file__).resolve().parents[1] / "data/avl/e19/e19.avl")
     for sec in geo.surfaces[0].sections:
         sec.designs.append(Design("twist", 1.0))
-    res = avl_io.run(geo, make_case({"alpha": 2.0}, Mach=0.2))[0]
+    case = make_case({"alpha": 2.0}, Mach=0.2)
+    res = avl_io.run(geo, case, settings=avl_io.AvlSettings(induced_force_derivs=True))[0]
+    as340 = avl_io.run(geo, case)[0]
     assert res.stability.design_names == ["twist"] and res.totals.design == {"twist": 0.0}
+    assert as340["CLg01"] == pytest.approx(res["CLg01"] * 1.0029, rel=2e-4)
+    assert as340["Cmg01"] == pytest.approx(res["Cmg01"] * (1 - 0.1614), rel=2e-3)
+    for key in ("CDffg01", "eg01", "CLtot", "Cmtot", "CLa", "Cma"):
+        assert as340[key] == pytest.approx(res[key], rel=1e-12, abs=1e-15), key
     avl_io.write_geometry(geo, tmp_path / "tw.avl")
     st = avl_io.AvlSettings()
     script = textwrap.dedent(f"""
