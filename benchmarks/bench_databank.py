@@ -67,16 +67,26 @@ def cpu_time(fn, repeats: int) -> float:
 
 
 def before_kernel(rev: str):
-    """``evaluate_kernel`` of ``workbench/databank/kernel.py`` at git revision ``rev`` (or None)."""
-    try:
-        src = subprocess.run(["git", "-C", str(REPO), "show", f"{rev}:workbench/databank/kernel.py"],
-                             check=True, capture_output=True, text=True, timeout=30).stdout
-    except (OSError, subprocess.SubprocessError) as exc:
-        print(f"before: revision {rev!r} not available ({exc}); skipped")
-        return None
+    """``evaluate_kernel`` of ``workbench/databank/kernel.py`` at git revision ``rev`` (or None),
+    with the ``frames`` and ``local_angles`` modules of that revision (their signatures changed)."""
     d = Path(tempfile.mkdtemp(prefix="bench_databank_before_"))
-    path = d / f"kernel_before_{rev}.py"
+    sources = {}
+    for name in ("kernel", "frames", "local_angles"):
+        try:
+            sources[name] = subprocess.run(["git", "-C", str(REPO), "show", f"{rev}:workbench/databank/{name}.py"],
+                                           check=True, capture_output=True, text=True, timeout=30).stdout
+        except (OSError, subprocess.SubprocessError) as exc:
+            print(f"before: revision {rev!r} not available ({exc}); skipped")
+            return None
+    tag = f"before_{rev}"
+    for name in ("frames", "local_angles"):
+        (d / f"{name}_{tag}.py").write_text(sources[name])
+    src = sources["kernel"].replace("from workbench.databank import frames as _frames",
+                                    f"import frames_{tag} as _frames")
+    src = src.replace("from workbench.databank import local_angles as _la", f"import local_angles_{tag} as _la")
+    path = d / f"kernel_{tag}.py"
     path.write_text(src)
+    sys.path.insert(0, str(d))
     spec = importlib.util.spec_from_file_location(path.stem, path)
     mod = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]
     spec.loader.exec_module(mod)  # type: ignore[union-attr]
@@ -89,7 +99,7 @@ def run_before(fn, comp, S):
     ncomp = len(comp.component_names) - 1
     W, ST, B = np.zeros((n, 6)), np.zeros((n, 6)), np.zeros((n, 6))
     AIR, LOC = np.zeros((n, 4)), np.zeros((n, ncomp, 2))
-    BD = np.zeros((0, comp.n_cells, 6))
+    BD = np.zeros((0, comp.n_cells, 6))  # full routing: the old kernels sum every breakdown cell
     counts = np.zeros((comp.n_lookups, K.MAXAX), np.int64)
     err = np.zeros(4, np.int64)
     fn(S, comp._geo, comp._ckind, comp._avar, comp._bvar, comp._cpos, comp._clag, comp.n_var, comp.n_prop,

@@ -33,7 +33,7 @@ from numba import njit
 from workbench.databank.kernel import *  # noqa: F401,F403
 from workbench.databank.kernel import (_ISA_T0, _ISA_L, _ISA_H11, _ISA_T11, _ISA_P0, _ISA_P11, _ISA_R, _ISA_G0,
     _ISA_GAMMA, _ISA_HMIN, _ISA_HMAX, gust_j, rate_alpha_j, rate_beta_j, height_j, wind_to_body_j, transfer_j,
-    body_to_wind_j, wind_to_stability_j, _loc, _loc_guess, _used_pairs)
+    body_to_wind_j, wind_to_stability_j, _loc, _loc_guess, _used_pairs, FASTMATH)
 '''
 
 
@@ -127,7 +127,7 @@ def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndar
             if int(LK[li, K.LK_PHASE]) != phase:
                 continue
             body = _lookup_block(li, LK, OI, OF, LKA, "        ")
-            funcs.append("@njit(cache=True)\n"
+            funcs.append("@njit(cache=True, fastmath=FASTMATH)\n"
                          f"def _lk{li}(VAR, CELL, KF, GA, AI, AT, AQ, AF, data, counts, err, m, c0):\n"
                          "    for s in range(m):\n" + "\n".join(body) + "\n")
             ic = int(LK[li, K.LK_ICING])

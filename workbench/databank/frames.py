@@ -17,8 +17,10 @@ Every function here is the exact rotation R_ws (3.1) or R_sb (the alpha rotation
 transpose, applied to the force and moment vectors; wind -> body is their product R_wb (3.8).
 Where the printed eqs 3.5, 3.12 and 3.14 drop a sign or a cos/sin factor (OCR of the thesis), the
 full matrix product is used: e.g. Cl_b = Cl cos(a) cos(b) - Cm (c/b) cos(a) sin(b) - Cn sin(a).
-Valid for any alpha, beta (radians). The functions use only arithmetic and ``np.sin``/``np.cos``,
-so they take scalars or numpy arrays, and are jitted unchanged by the numba kernel.
+Valid for any alpha, beta (radians). Each rotation is written once, as a ``*_sc`` function of the
+cosines and sines of the angles (plain arithmetic: the numba kernel jits these unchanged and computes
+the four trigonometric values once per state for all its frame changes); the angle forms below call
+them and take scalars or numpy arrays.
 """
 
 from __future__ import annotations
@@ -26,10 +28,8 @@ from __future__ import annotations
 import numpy as np
 
 
-def wind_to_stability(CD, CY, CL, Cl, Cm, Cn, beta, b, c):
-    """Wind -> stability frame, eqs 3.2-3.7 (rotation R_ws of eq 3.1 by the sideslip ``beta`` [rad])."""
-    cb = np.cos(beta)
-    sb = np.sin(beta)
+def wind_to_stability_sc(CD, CY, CL, Cl, Cm, Cn, cb, sb, b, c):
+    """Wind -> stability frame, eqs 3.2-3.7, given cos/sin of the sideslip (rotation R_ws, eq 3.1)."""
     return (
         CD * cb + CY * sb,               # (3.2)
         CY * cb - CD * sb,               # (3.3)
@@ -38,6 +38,11 @@ def wind_to_stability(CD, CY, CL, Cl, Cm, Cn, beta, b, c):
         Cm * cb + Cl * (b / c) * sb,     # (3.6)
         Cn,                              # (3.7)
     )
+
+
+def wind_to_stability(CD, CY, CL, Cl, Cm, Cn, beta, b, c):
+    """Wind -> stability frame, eqs 3.2-3.7 (rotation R_ws of eq 3.1 by the sideslip ``beta`` [rad])."""
+    return wind_to_stability_sc(CD, CY, CL, Cl, Cm, Cn, np.cos(beta), np.sin(beta), b, c)
 
 
 def stability_to_wind(CDs, CYs, CLs, Cls, Cms, Cns, beta, b, c):
@@ -82,8 +87,8 @@ def body_to_stability(CX, CY, CZ, Cl, Cm, Cn, alpha):
     )
 
 
-def wind_to_body(CD, CY, CL, Cl, Cm, Cn, alpha, beta, b, c):
-    """Wind -> body frame, eqs 3.9-3.14: R_wb = R_sb R_ws (eq 3.8).
+def wind_to_body_sc(CD, CY, CL, Cl, Cm, Cn, ca, sa, cb, sb, b, c):
+    """Wind -> body frame, eqs 3.9-3.14, given cos/sin of alpha (``ca``, ``sa``) and beta (``cb``, ``sb``).
 
     CX = sin(a) CL - cos(a) cos(b) CD - cos(a) sin(b) CY       (3.9)
     CY_b = CY cos(b) - CD sin(b)                               (3.10)
@@ -92,10 +97,6 @@ def wind_to_body(CD, CY, CL, Cl, Cm, Cn, alpha, beta, b, c):
     Cm_b = Cl (b/c) sin(b) + Cm cos(b)                         (3.13)
     Cn_b = sin(a) [Cl cos(b) - Cm (c/b) sin(b)] + Cn cos(a)    (3.14)
     """
-    ca = np.cos(alpha)
-    sa = np.sin(alpha)
-    cb = np.cos(beta)
-    sb = np.sin(beta)
     cls = Cl * cb - Cm * (c / b) * sb
     return (
         sa * CL - ca * cb * CD - ca * sb * CY,
@@ -107,12 +108,13 @@ def wind_to_body(CD, CY, CL, Cl, Cm, Cn, alpha, beta, b, c):
     )
 
 
-def body_to_wind(CX, CY, CZ, Cl, Cm, Cn, alpha, beta, b, c):
-    """Body -> wind frame (R_wb of eq 3.8 transposed)."""
-    ca = np.cos(alpha)
-    sa = np.sin(alpha)
-    cb = np.cos(beta)
-    sb = np.sin(beta)
+def wind_to_body(CD, CY, CL, Cl, Cm, Cn, alpha, beta, b, c):
+    """Wind -> body frame, eqs 3.9-3.14: R_wb = R_sb R_ws (eq 3.8); angles in radians."""
+    return wind_to_body_sc(CD, CY, CL, Cl, Cm, Cn, np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta), b, c)
+
+
+def body_to_wind_sc(CX, CY, CZ, Cl, Cm, Cn, ca, sa, cb, sb, b, c):
+    """Body -> wind frame (R_wb of eq 3.8 transposed), given cos/sin of alpha and beta."""
     cds = -(CX * ca + CZ * sa)
     cls = Cl * ca + Cn * sa
     return (
@@ -123,6 +125,11 @@ def body_to_wind(CX, CY, CZ, Cl, Cm, Cn, alpha, beta, b, c):
         Cm * cb - cls * (b / c) * sb,
         Cn * ca - Cl * sa,
     )
+
+
+def body_to_wind(CX, CY, CZ, Cl, Cm, Cn, alpha, beta, b, c):
+    """Body -> wind frame (R_wb of eq 3.8 transposed); angles in radians."""
+    return body_to_wind_sc(CX, CY, CZ, Cl, Cm, Cn, np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta), b, c)
 
 
 def transfer_moments(CX, CY, CZ, Cl, Cm, Cn, dx, dy, dz, b, c):

@@ -71,6 +71,10 @@ G_WIDTH = 12
 # ---- errors ---------------------------------------------------------------------------------
 ERR_NONE, ERR_RANGE, ERR_ALT, ERR_SPEED, ERR_WIND, ERR_INPUT = 0, 1, 2, 3, 4, 5
 
+# Floating-point contraction only (a * b + c as one fused multiply-add, one rounding instead of two):
+# no reassociation, so results stay deterministic; ~7 % faster batch evaluation (benchmarks/).
+FASTMATH = {"contract"}
+
 _ISA_T0 = _isa.T0
 _ISA_L = _isa.LAPSE_TROPO
 _ISA_H11 = _isa.H_TROPOPAUSE
@@ -83,17 +87,17 @@ _ISA_GAMMA = _isa.GAMMA
 _ISA_HMIN = _isa.H_MIN
 _ISA_HMAX = _isa.H_MAX
 
-wind_to_body_j = njit(cache=True)(_frames.wind_to_body)
-wind_to_stability_j = njit(cache=True)(_frames.wind_to_stability)
-body_to_wind_j = njit(cache=True)(_frames.body_to_wind)
-transfer_j = njit(cache=True)(_frames.transfer_moments)
-gust_j = njit(cache=True)(_la.gust_angles)
-rate_alpha_j = njit(cache=True)(_la.rate_alpha_increment)
-rate_beta_j = njit(cache=True)(_la.rate_beta_increment)
-height_j = njit(cache=True)(_la.height_above_ground)
+wind_to_body_j = njit(cache=True, fastmath=FASTMATH)(_frames.wind_to_body_sc)
+wind_to_stability_j = njit(cache=True, fastmath=FASTMATH)(_frames.wind_to_stability_sc)
+body_to_wind_j = njit(cache=True, fastmath=FASTMATH)(_frames.body_to_wind_sc)
+transfer_j = njit(cache=True, fastmath=FASTMATH)(_frames.transfer_moments)
+gust_j = njit(cache=True, fastmath=FASTMATH)(_la.gust_angles)
+rate_alpha_j = njit(cache=True, fastmath=FASTMATH)(_la.rate_alpha_increment)
+rate_beta_j = njit(cache=True, fastmath=FASTMATH)(_la.rate_beta_increment)
+height_j = njit(cache=True, fastmath=FASTMATH)(_la.height_above_ground_sc)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath=FASTMATH)
 def _interp(pt, LK, li, grid, data, vals, idx, tt, counts):
     """Multilinear interpolation of the outputs of lookup ``li`` at the point ``pt`` (thesis 5.1).
 
@@ -203,7 +207,7 @@ def _interp(pt, LK, li, grid, data, vals, idx, tt, counts):
     return flipped
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath=FASTMATH)
 def _loc(x, grid, off, n, pl, pu):
     """Cell index ``i`` and fraction ``t`` of ``x`` on one axis, and a code: 0 inside, 1 outside
     (extrapolated by the policy), 2 outside under the ``zero`` policy, 3 error policy or NaN.
@@ -233,7 +237,7 @@ def _loc(x, grid, off, n, pl, pu):
     return i, (x - grid[off + i]) / (grid[off + i + 1] - grid[off + i]), 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath=FASTMATH)
 def _loc_guess(x, grid, off, n, pl, pu, inv):
     """:func:`_loc` with the cell found from a guess: the uniform-grid index ``(x - g0) * inv``
     (``inv`` = (n - 1) / (g_last - g0)) walked to the cell with grid[i] <= x < grid[i+1] (i <= n-2).
@@ -254,7 +258,7 @@ def _loc_guess(x, grid, off, n, pl, pu, inv):
     return _loc(x, grid, off, n, pl, pu)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=FASTMATH)
 def lookup_points(pts, grid, goff, glen, pol, polu, mirror, data, nout, odd, out, counts):
     """Interpolate one table at many points (the :meth:`Table.lookup` path).
 
@@ -339,7 +343,7 @@ def _used_pairs(OI, mach_dst, ncell):
     return pc, pj
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=FASTMATH)
 def evaluate_kernel(
     S, geo, ckind, cavar, cbvar, cpos, clag, n_var, n_prop,
     LK, grid, data, OI, OF, AXD, LKA, mach_src, mach_dst, mach_comp, icing_sel,
@@ -377,7 +381,7 @@ def evaluate_kernel(
     TOT = np.zeros((6, CH))
     KF = np.ones((ncomp, 6, CH))
     GA = np.zeros((2, CH))
-    AB = np.zeros((2, CH))
+    AB = np.zeros((4, CH))  # cos/sin of alpha and beta: one evaluation per state for all frames
     AI = np.zeros((nax_u, CH), np.int64)
     AT = np.zeros((nax_u, CH))
     AQ = np.zeros((nax_u, CH), np.int64)
@@ -440,8 +444,10 @@ def evaluate_kernel(
             da_g, db_g = gust_j(S[i, S_WV], S[i, S_WW], V)
             alpha = S[i, S_ALPHA] * d2r
             beta = S[i, S_BETA] * d2r
-            AB[0, s] = alpha
-            AB[1, s] = beta
+            AB[0, s] = math.cos(alpha)
+            AB[1, s] = math.sin(alpha)
+            AB[2, s] = math.cos(beta)
+            AB[3, s] = math.sin(beta)
             pr = S[i, S_P]
             qr = S[i, S_Q]
             rr = S[i, S_R]
@@ -473,8 +479,12 @@ def evaluate_kernel(
             hagl = h - S[i, S_GROUND]
             phi = S[i, S_PHI]
             theta = S[i, S_THETA]
-            VAR[V_HW, s] = height_j(hagl, geo[G_WPT], geo[G_WPT + 1], geo[G_WPT + 2], phi, theta) / b
-            VAR[V_HHT, s] = height_j(hagl, geo[G_HPT], geo[G_HPT + 1], geo[G_HPT + 2], phi, theta) / b
+            sph = math.sin(phi)
+            cph = math.cos(phi)
+            sth = math.sin(theta)
+            cth = math.cos(theta)
+            VAR[V_HW, s] = height_j(hagl, geo[G_WPT], geo[G_WPT + 1], geo[G_WPT + 2], sph, cph, sth, cth) / b
+            VAR[V_HHT, s] = height_j(hagl, geo[G_HPT], geo[G_HPT + 1], geo[G_HPT + 2], sph, cph, sth, cth) / b
             VAR[V_PHAT, s] = pr * b / (2.0 * V)
             VAR[V_QHAT, s] = qr * c / (2.0 * V)
             VAR[V_RHAT, s] = rr * b / (2.0 * V)
@@ -705,9 +715,11 @@ def evaluate_kernel(
             cl_ = TOT[3, s]
             cm = TOT[4, s]
             cn = TOT[5, s]
-            alpha = AB[0, s]
-            beta = AB[1, s]
-            cx, cyb, cz, clb, cmb, cnb = wind_to_body_j(cd, cy, cL, cl_, cm, cn, alpha, beta, b, c)
+            ca = AB[0, s]
+            sa = AB[1, s]
+            cb = AB[2, s]
+            sb = AB[3, s]
+            cx, cyb, cz, clb, cmb, cnb = wind_to_body_j(cd, cy, cL, cl_, cm, cn, ca, sa, cb, sb, b, c)
             clb, cmb, cnb = transfer_j(cx, cyb, cz, clb, cmb, cnb, geo[G_MRP], geo[G_MRP + 1], geo[G_MRP + 2], b, c)
             B[i, 0] = cx
             B[i, 1] = cyb
@@ -715,7 +727,7 @@ def evaluate_kernel(
             B[i, 3] = clb
             B[i, 4] = cmb
             B[i, 5] = cnb
-            w0, w1, w2, w3, w4, w5 = body_to_wind_j(cx, cyb, cz, clb, cmb, cnb, alpha, beta, b, c)
+            w0, w1, w2, w3, w4, w5 = body_to_wind_j(cx, cyb, cz, clb, cmb, cnb, ca, sa, cb, sb, b, c)
             W[i, 0] = w0
             W[i, 1] = w1
             W[i, 2] = w2
@@ -726,7 +738,7 @@ def evaluate_kernel(
             CELL[ncell - 1, 3, s] = w3 - cl_
             CELL[ncell - 1, 4, s] = w4 - cm
             CELL[ncell - 1, 5, s] = w5 - cn
-            s0, s1, s2, s3, s4, s5 = wind_to_stability_j(w0, w1, w2, w3, w4, w5, beta, b, c)
+            s0, s1, s2, s3, s4, s5 = wind_to_stability_j(w0, w1, w2, w3, w4, w5, cb, sb, b, c)
             ST[i, 0] = s0
             ST[i, 1] = s1
             ST[i, 2] = s2

@@ -50,10 +50,15 @@ def rate_beta_increment(p, r, beta_dot, x, z, tas, lag_gain):
     return (r * x - p * z - lag_gain * beta_dot * x) / tas
 
 
+def height_above_ground_sc(h_cog, x, y, z, sin_phi, cos_phi, sin_theta, cos_theta):
+    """:func:`height_above_ground` given the sines and cosines of the Euler angles."""
+    return h_cog + x * sin_theta - y * sin_phi * cos_theta - z * cos_phi * cos_theta
+
+
 def height_above_ground(h_cog, x, y, z, phi, theta):
     """Height above ground [m] of a body point (x, y, z) relative to the CoG at CoG height ``h_cog``.
 
     h = h_cog + x sin(θ) - y sin(φ) cos(θ) - z cos(φ) cos(θ): the Earth-down component of the
     body vector rotated by the Euler angles (thesis 3.1: θ gives the height of the horizontal tail).
     """
-    return h_cog + x * np.sin(theta) - y * np.sin(phi) * np.cos(theta) - z * np.cos(phi) * np.cos(theta)
+    return height_above_ground_sc(h_cog, x, y, z, np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta))

@@ -370,12 +370,13 @@ class CompiledDatabank:
         self._mdst = np.array(dst, np.int64)
         self._mcomp = np.array(mc, np.int64)
         self.n_cells = (ncomp + 1) * neff
+        self._OI_t, self._msrc_t, self._mdst_t, self._ncell_t = self._totals_routing()
         self._ncol = len(STATE_FIELDS) + self.n_prop
         # single-state buffers
         self._row = np.zeros((1, self._ncol))
         self._defaults = self._row_defaults()
         self._one = tuple(np.zeros((1, 6)) for _ in range(3)) + (np.zeros((1, 4)), np.zeros((1, ncomp, 2)),
-                                                                  np.zeros((0, self.n_cells, 6)))
+                                                                  np.zeros((0, self._ncell_t, 6)))
         self._col = {n: i for i, n in enumerate(STATE_FIELDS)}
         self._err = np.zeros(4, np.int64)
         self._lengths = np.array([1.0, 1.0, 1.0, geometry.span_m, geometry.mac_m, geometry.span_m])
@@ -386,7 +387,8 @@ class CompiledDatabank:
         if specialise:
             from workbench.databank.codegen import specialised_kernel
 
-            self._kernel = specialised_kernel(self._LK, self._OI, self._OF, self._LKA)
+            # generated for the totals routing; the breakdown runs the generic kernel
+            self._kernel = specialised_kernel(self._LK, self._OI_t, self._OF, self._LKA)
 
     # ------------------------------------------------------------------ helpers
     def _row_defaults(self) -> NDArray[np.float64]:
@@ -395,6 +397,24 @@ class CompiledDatabank:
         for i, n in enumerate(STATE_FIELDS):
             row[i] = DEFAULTS[n]
         return row
+
+    def _totals_routing(self) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], int]:
+        """Output routing for totals-only runs: (OI, mach_src, mach_dst, n_cells).
+
+        Without a breakdown only the cells the Mach factor scales (3.5.7) must be kept apart; every
+        other output is added straight into one accumulator cell (0), the scaled cells become
+        1..n, and the moment-transfer cell stays last. The sum is the same as over the full
+        breakdown; only its order differs (results agree to rounding, ~1e-16).
+        """
+        src = sorted(set(int(c) for c in self._msrc))
+        remap = {c: i + 1 for i, c in enumerate(src)}
+        OI = self._OI.copy()
+        for o in range(OI.shape[0]):
+            if OI[o, K.OI_KIND] in (K.OUT_ADD, K.OUT_PROP):  # (OUT_MACH's cell column is a component)
+                OI[o, K.OI_CELL] = remap.get(int(OI[o, K.OI_CELL]), 0)
+        msrc = np.array([remap[int(c)] for c in self._msrc], np.int64)
+        mdst = np.array([remap.get(int(c), 0) for c in self._mdst], np.int64)
+        return OI, msrc, mdst, len(src) + 2
 
     def _icing_index(self, icing: str | None) -> int:
         if icing is None:
@@ -434,12 +454,18 @@ class CompiledDatabank:
         W, ST, B = np.zeros((n, 6)), np.zeros((n, 6)), np.zeros((n, 6))
         AIR = np.zeros((n, 4))
         LOC = np.zeros((n, ncomp, 2))
-        BD = np.zeros((n if breakdown else 0, self.n_cells, 6))
         counts = np.zeros((self._LK.shape[0], K.MAXAX), np.int64)
         err = np.zeros(4, np.int64)
-        fn = self._kernel if compiled else K.evaluate_kernel.py_func
+        if breakdown:  # full routing, generic kernel
+            BD = np.zeros((n, self.n_cells, 6))
+            fn = K.evaluate_kernel if compiled else K.evaluate_kernel.py_func
+            OI, msrc, mdst = self._OI, self._msrc, self._mdst
+        else:
+            BD = np.zeros((0, self._ncell_t, 6))
+            fn = self._kernel if compiled else K.evaluate_kernel.py_func
+            OI, msrc, mdst = self._OI_t, self._msrc_t, self._mdst_t
         fn(S, self._geo, self._ckind, self._avar, self._bvar, self._cpos, self._clag, self.n_var, self.n_prop,
-           self._LK, self._grid, self._data, self._OI, self._OF, self._AXD, self._LKA, self._msrc, self._mdst, self._mcomp,
+           self._LK, self._grid, self._data, OI, self._OF, self._AXD, self._LKA, msrc, mdst, self._mcomp,
            self._icing_index(icing), W, ST, B, AIR, LOC, BD, counts, err)
         if err[0] != K.ERR_NONE:
             self._raise(err, S)
@@ -486,8 +512,8 @@ class CompiledDatabank:
         err = self._err
         err[0] = K.ERR_NONE
         self._kernel(row, self._geo, self._ckind, self._avar, self._bvar, self._cpos, self._clag, self.n_var,
-                          self.n_prop, self._LK, self._grid, self._data, self._OI, self._OF, self._AXD, self._LKA, self._msrc, self._mdst,
-                          self._mcomp, -1 if icing is None else self._icing_index(icing), W, ST, B, AIR, LOC, BD,
+                          self.n_prop, self._LK, self._grid, self._data, self._OI_t, self._OF, self._AXD, self._LKA,
+                          self._msrc_t, self._mdst_t, self._mcomp, -1 if icing is None else self._icing_index(icing), W, ST, B, AIR, LOC, BD,
                           self.single_counts, err)
         if err[0] != K.ERR_NONE:
             self._raise(err, row)
