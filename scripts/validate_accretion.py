@@ -35,7 +35,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from workbench.icing.accretion.stagnation import cylinder_stagnation  # noqa: E402
 from workbench.icing.accretion.validation import IrtComparison, compare_case, find_irt_cases, summarise  # noqa: E402
-from workbench.icing.accretion.validation_impingement import cylinder_case, naca0012_case  # noqa: E402
+from workbench.icing.accretion.validation_impingement import (  # noqa: E402
+    beta0_stagnation_ode, cylinder_case, lb_em_correlation, naca0012_case)
 
 
 def cylinder_section(ref: Path, out: Path, quick: bool) -> tuple[str, dict]:
@@ -45,17 +46,27 @@ def cylinder_section(ref: Path, out: Path, quick: bool) -> tuple[str, dict]:
     rows = []
     for _, r in tab.iterrows():
         c = cylinder_case(r.K, r.phi)
+        em_eq, eq = lb_em_correlation(r.K, r.phi)
         rows.append({"phi": r.phi, "K": r.K, "Em": c["em"], "Em_ref": r.Em_total_collection_efficiency,
                      "beta0": c["beta0"], "beta0_ref": r.beta0_stagnation_local_efficiency,
-                     "theta": c["theta_max_deg"], "theta_ref": r.theta_max_deg_impingement_limit_angle})
+                     "theta": c["theta_max_deg"], "theta_ref": r.theta_max_deg_impingement_limit_angle,
+                     "beta0_exact_ode": beta0_stagnation_ode(r.K, r.phi), "lb_equation": eq,
+                     "Em_lb_eq_ref": em_eq})
     df = pd.DataFrame(rows)
     for q in ("Em", "beta0", "theta"):
         df[f"{q}_err_pct"] = 100 * (df[q] / df[f"{q}_ref"] - 1)
     df.to_csv(out / "cylinder_langmuir_blodgett.csv", index=False)
+    df["beta0_vs_exact_ode_pct"] = 100 * (df.beta0 / df.beta0_exact_ode - 1)
+    df["table_vs_lb_eq_pct"] = 100 * (df.Em_ref / df.Em_lb_eq_ref - 1)
     big = df[df.Em_ref >= 0.05]
     stats = {q: {"median_abs_err_pct": float(np.median(np.abs(big[f"{q}_err_pct"]))),
                  "within_3pct": float(np.mean(np.abs(big[f"{q}_err_pct"]) <= 3.0)),
                  "max_abs_err_pct": float(np.max(np.abs(big[f"{q}_err_pct"])))} for q in ("Em", "beta0", "theta")}
+    ode = big[big.beta0_exact_ode > 0]
+    stats["beta0_vs_exact_ode"] = {"max_abs_pct": float(np.max(np.abs(ode.beta0_vs_exact_ode_pct))),
+                                   "median_abs_pct": float(np.median(np.abs(ode.beta0_vs_exact_ode_pct)))}
+    stats["table_em_equals_lb_equations"] = {"within_1pct": float(np.mean(np.abs(big.table_vs_lb_eq_pct) <= 1.0)),
+                                             "within_2pct": float(np.mean(np.abs(big.table_vs_lb_eq_pct) <= 2.0))}
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
     for a, q in zip(ax, ("Em", "beta0", "theta")):
         for phi, g in df.groupby("phi"):
@@ -70,11 +81,29 @@ def cylinder_section(ref: Path, out: Path, quick: bool) -> tuple[str, dict]:
     md = ["## 1. Langmuir-Blodgett cylinder (Table II)", "",
           f"{len(df)} rows ({len(big)} with Em >= 0.05 used for the statistics; below that the impingement band is "
           "a few 1e-3 radii wide and L&B's three-digit values cannot be matched to 3 %). Unit-radius cylinder, "
-          "400 panels, L&B eq. 22 drag, no gravity.", "",
+          "1200 panels, L&B Table I drag (their own cd Re/24 table; eq. 22 is a fit to it), no gravity.", "",
           "| quantity | median abs. error | rows within 3 % | max abs. error |", "|---|---|---|---|"]
-    for q, s in stats.items():
+    for q in ("Em", "beta0", "theta"):
+        s = stats[q]
         md.append(f"| {q} | {s['median_abs_err_pct']:.2f} % | {100 * s['within_3pct']:.0f} % | {s['max_abs_err_pct']:.1f} % |")
-    md += ["", "![cylinder](cylinder_langmuir_blodgett.png)", "", "Per row: `cylinder_langmuir_blodgett.csv`.", ""]
+    o, t = stats["beta0_vs_exact_ode"], stats["table_em_equals_lb_equations"]
+    md += ["", "Why the remaining rows fail (checks computed here, per row in the CSV):", "",
+           f"* **Table II Em is L&B's correlation output, not raw trajectories.** Their empirical equations (eq. 33 + "
+           f"Table V below Em = 0.5, eq. 34, eqs. 42-43 above; K0 from the Table I range ratio; "
+           f"`lb_em_correlation`) reproduce the tabulated Em within 1 % in {100 * t['within_1pct']:.0f} % and within "
+           f"2 % in {100 * t['within_2pct']:.0f} % of the rows (column `table_vs_lb_eq_pct`). Where those fits depart "
+           "from the trajectory physics, so does the table: at phi = 10..1e4 and K0 near 0.3 (eq. 33) and at "
+           "phi = 1e6 (eqs. 33/42), by up to ~11 %. An independent exact-potential-flow integration (DOP853, "
+           "rtol 1e-10, same Table I drag) agrees with this solver there (e.g. phi = 1e3, K = 0.625: Em 0.1416 "
+           "exact vs 0.1414 here vs 0.127 in Table II).",
+           f"* **beta0**: the solver's beta0 matches the stagnation-streamline linearisation in the exact flow "
+           f"(`beta0_stagnation_ode`) to {o['max_abs_pct']:.2f} % at worst (median {o['median_abs_pct']:.3f} %), so "
+           "the 3-10 % excess over Table II at moderate K (peaking at K0 ~ 0.5-1 for every phi, and ~2 % even at "
+           "phi = 0 where the drag law plays no part) is in the tabulated beta0, not in the numerics.",
+           "* theta_max: the remaining misses are the near-critical rows (band a few panels wide) and phi = 1e5, "
+           "K = 10 (tabulated 53.0 deg between 52.4 at K = 6.4 and 65.4 at K = 19.6: out of sequence, flagged in "
+           "the reference notes).", "",
+           "![cylinder](cylinder_langmuir_blodgett.png)", "", "Per row: `cylinder_langmuir_blodgett.csv`.", ""]
     return "\n".join(md), stats
 
 
@@ -120,11 +149,19 @@ def aih_section(ref: Path, out: Path) -> tuple[str, dict]:
     t = pd.read_csv(ref / "lewice" / "validation" / "aih_tables2-5to2-8_20cm_cylinder_stagnation_heat_balance.csv")
     names = ["src_aero_heating", "src_droplet_freezing", "src_droplet_KE", "sink_convection", "sink_evaporation",
              "sink_droplet_warming"]
+    fig = pd.read_csv(ref / "lewice" / "validation" / "aih_fig2-43_cylinder_beta0_vs_K0_digitized.csv")
+    variants = {  # label -> cylinder_stagnation keywords
+        "aih": dict(model="aih", beta0_convention="curve", beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()),
+                    ambient_vapour="ice"),
+        "aih_water_ambient": dict(model="aih", beta0_convention="curve",
+                                  beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()), ambient_vapour="water"),
+        "messinger_kernel": dict(model="messinger", beta0_convention="aih_fig2_43"),
+    }
     res = {}
-    for conv in ("aih_fig2_43", "lb"):
+    for conv, kw in variants.items():
         rows = []
         for _, r in t.iterrows():
-            b = cylinder_stagnation(r.V_mps, r.T_C + 273.15, r.LWC_gm3, r.MVD_um, beta0_convention=conv)
+            b = cylinder_stagnation(r.V_mps, r.T_C + 273.15, r.LWC_gm3, r.MVD_um, **kw)
             p = b.percentages()
             row = {"case": r.case, "V": r.V_mps, "MVD": r.MVD_um, "LWC": r.LWC_gm3, "T_C": r.T_C,
                    "n": b.freezing_fraction, "n_ref": r.freezing_fraction_n, "beta0": b.beta0}
@@ -139,7 +176,25 @@ def aih_section(ref: Path, out: Path) -> tuple[str, dict]:
                      "rows_within_0.05": float(np.mean(dn <= 0.05)),
                      "median_rel_err_n_pct": float(np.median(100 * dn / df.n_ref)),
                      "median_abs_share_err_points": {k: float(np.median(np.abs(df[k] - df[k + "_ref"]))) for k in names}}
-    df = pd.read_csv(out / "aih_stagnation_aih_fig2_43.csv")
+    # what the table's own shares imply, term by term (ratios of shares of equal source/sink totals)
+    imp = []
+    for _, r in t.iterrows():
+        tk, dT = r.T_C + 273.15, 273.15 - (r.T_C + 273.15)
+        b = cylinder_stagnation(r.V_mps, tk, r.LWC_gm3, r.MVD_um, **variants["aih"])
+        imp.append({"rc": r.pct_src_aero_heating / r.pct_sink_convection * 2 * 1006.0 * dT / r.V_mps**2,
+                    "beta0_ratio": r.pct_sink_droplet_warming / r.pct_sink_convection * b.htc
+                    / (r.LWC_gm3 * 1e-3 * r.V_mps * 4218.0) / b.beta0,
+                    "evap_ratio": (r.pct_sink_evaporation / r.pct_sink_convection) / (b.q_evap / b.q_conv)})
+    imp = pd.DataFrame(imp)
+    res["implied_by_table_shares"] = {k: {"median": float(imp[k].median()), "p10": float(imp[k].quantile(0.1)),
+                                          "p90": float(imp[k].quantile(0.9))} for k in imp.columns}
+    # n against 1/LWC at fixed T, V, MVD (Table 2-6): n = a/LWC + b with b = (c_w dT - V^2/2)/L_f exactly
+    for case, tc in (("2-6-a", -26.0), ("2-6-b", -6.0)):
+        g = t[t.case == case]
+        slope, icpt = np.polyfit(1.0 / g.LWC_gm3, g.freezing_fraction_n, 1)
+        res[f"intercept_{case}"] = {"table": float(icpt),
+                                    "model": float((4218.0 * -tc - 0.5 * 70.0**2) / 3.34e5)}
+    df = pd.read_csv(out / "aih_stagnation_aih.csv")
     fig, ax = plt.subplots(figsize=(5, 5))
     ax.plot(df.n_ref, df.n, "o", ms=4)
     ax.plot([0, 1], [0, 1], "k--")
@@ -149,16 +204,38 @@ def aih_section(ref: Path, out: Path) -> tuple[str, dict]:
     fig.savefig(out / "aih_stagnation.png", dpi=110)
     plt.close(fig)
     md = ["## 3. AIH Tables 2-5..2-8: 20 cm cylinder stagnation heat balance", "",
-          "Same Messinger kernel as the accretion solver; AIH standard model inputs (Kreith Nu = 1.14 Pr^0.4 Re^0.5, "
-          "film-temperature properties, sea-level pressure). beta0 convention `aih_fig2_43` = AIH Fig. 2-43 entered "
-          "with the L&B K0 (what the handbook tables imply); `lb` = Anderson eq. 3.13 at the L&B K0.", "",
-          "| beta0 convention | median abs. dn | max abs. dn | rows with abs. dn <= 0.05 | median rel. error of n |",
+          "`aih` = the handbook's standard computational model as printed (DOT/FAA/CT-88/8-1 eqs. 2-34..2-51, "
+          "`stagnation.cylinder_stagnation(model='aih')`): Kreith Nu = 1.14 Pr^0.4 Re^0.5 at the film temperature, "
+          "sea-level pressure, every term at T_surf = T_f, aero heating h V^2/(2 cp) (r = 1: the edge of a "
+          "stagnation line is at the total temperature), convection h (T_f - T_inf), evaporation by eqs. "
+          "2-44..2-47 with the free stream saturated over ice, beta0 read off the digitised AIH Fig. 2-43 at the "
+          "radius-based K0 (Table 2-3; eqs. 2-6, 2-8, 2-10). `aih_water_ambient`: the same with the free stream "
+          "saturated over water. `messinger_kernel`: the previous figures (the accretion solver's per-CV kernel, "
+          "r = Pr^1/2, Chilton-Colburn evaporation, beta0 = Anderson eq. 3.13 at 2 K0).", "",
+          "| model | median abs. dn | max abs. dn | rows with abs. dn <= 0.05 | median rel. error of n |",
           "|---|---|---|---|---|"]
-    for conv, s in res.items():
+    for conv in variants:
+        s = res[conv]
         md.append(f"| {conv} | {s['median_abs_dn']:.3f} | {s['max_abs_dn']:.3f} | {100 * s['rows_within_0.05']:.0f} % | "
                   f"{s['median_rel_err_n_pct']:.1f} % |")
-    md += ["", "Median absolute error of the energy shares (percentage points), `aih_fig2_43`: " + ", ".join(
-        f"{k} {v:.1f}" for k, v in res["aih_fig2_43"]["median_abs_share_err_points"].items()), "",
+    ib = res["implied_by_table_shares"]
+    md += ["", "Median absolute error of the energy shares (percentage points), `aih`: " + ", ".join(
+        f"{k} {v:.1f}" for k, v in res["aih"]["median_abs_share_err_points"].items()) + "; `messinger_kernel`: " +
+        ", ".join(f"{k} {v:.1f}" for k, v in res["messinger_kernel"]["median_abs_share_err_points"].items()) + ".", "",
+        "Per term, from the table's own shares (median [10th-90th percentile] over the 48 rows): recovery factor "
+        f"Q_aero/Q_conv -> r = {ib['rc']['median']:.3f} [{ib['rc']['p10']:.2f}-{ib['rc']['p90']:.2f}] (the old "
+        "r = Pr^1/2 = 0.845 made aero heating 1-9 points low); Q_warm/Q_conv -> beta0 / ours = "
+        f"{ib['beta0_ratio']['median']:.3f} [{ib['beta0_ratio']['p10']:.2f}-{ib['beta0_ratio']['p90']:.2f}] (the "
+        "old 2 K0 reading was ~10 % high at 20 um); Q_evap/Q_conv -> evaporation / ours = "
+        f"{ib['evap_ratio']['median']:.3f} [{ib['evap_ratio']['p10']:.2f}-{ib['evap_ratio']['p90']:.2f}] (over-water "
+        "ambient saturation gives 7 % too little evaporation).", "",
+        "Remaining freezing-fraction error: n is 0.03-0.06 low at -26 C while every share is within ~1 point. Table "
+        "2-6 isolates it: at fixed T, V and MVD the model gives n = a/LWC + b with b = (c_w dT - V^2/2)/L_f "
+        f"independent of h and beta0. A fit of the table gives b = {res['intercept_2-6-a']['table']:.3f} at -26 C "
+        f"against {res['intercept_2-6-a']['model']:.3f} with c_w = 4218 J/kg K, L_f = 3.34e5 J/kg (and "
+        f"{res['intercept_2-6-b']['table']:.4f} vs {res['intercept_2-6-b']['model']:.4f} at -6 C, where they agree): "
+        "the handbook's program used a ~6 % larger c_w dT / L_f at -26 C (temperature-dependent water or fusion "
+        "properties that the handbook does not print), which is not adopted here.", "",
         "![aih](aih_stagnation.png)", ""]
     return "\n".join(md), res
 
@@ -292,6 +369,9 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--quick", action="store_true", help="subsample the tables and runs")
     ap.add_argument("--skip-irt", action="store_true")
+    ap.add_argument("--only", choices=["cylinder", "naca0012", "aih_stagnation", "lewice_examples", "irt"],
+                    help="run one section, print its markdown and figures (README.md and figures.json untouched; "
+                         "use --out to keep its CSV/PNG files elsewhere)")
     args = ap.parse_args()
     if not args.reference.is_dir():
         raise SystemExit(f"reference folder not found: {args.reference}")
@@ -299,10 +379,18 @@ def main() -> None:
     warnings.simplefilter("ignore")
     t0 = time.perf_counter()
     parts, figures = [], {}
-    for name, fn in (("cylinder", lambda: cylinder_section(args.reference, args.out, args.quick)),
-                     ("naca0012", lambda: naca_section(args.reference, args.out)),
-                     ("aih_stagnation", lambda: aih_section(args.reference, args.out)),
-                     ("lewice_examples", lambda: lewice_examples_section(args.reference, args.out))):
+    sections = (("cylinder", lambda: cylinder_section(args.reference, args.out, args.quick)),
+                ("naca0012", lambda: naca_section(args.reference, args.out)),
+                ("aih_stagnation", lambda: aih_section(args.reference, args.out)),
+                ("lewice_examples", lambda: lewice_examples_section(args.reference, args.out)),
+                ("irt", lambda: irt_section(args.reference, args.out, args.jobs, args.quick)))
+    if args.only:
+        md, stats = dict(sections)[args.only]()
+        print(md)
+        print(json.dumps(stats, indent=1, default=str))
+        strip_reference_columns(args.out)
+        return
+    for name, fn in sections[:4]:
         md, stats = fn()
         parts.append(md)
         figures[name] = stats

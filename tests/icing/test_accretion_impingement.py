@@ -14,13 +14,34 @@ from workbench.icing.accretion.geometry import naca4_symmetric, repanel
 from workbench.icing.accretion.panel import solve_panels
 from workbench.icing.accretion.stagnation import lambda_ratio
 from workbench.icing.accretion.trajectory import DropletParams, drag_factor, impingement, terminal_slip
-from workbench.icing.accretion.validation_impingement import cylinder_case, naca0012_case
+from workbench.icing.accretion.trajectory import LB_TABLE_I_CDRE24, LB_TABLE_I_RE
+from workbench.icing.accretion.validation_impingement import (beta0_stagnation_ode, cylinder_case, lb_em_correlation,
+                                                              naca0012_case)
 
 
 def test_drag_law_stokes_limit_and_eq22():
     assert drag_factor(np.array([0.0]))[0] == 1.0
     re = 100.0
     assert drag_factor(np.array([re]))[0] == pytest.approx(1 + 0.197 * re**0.63 + 2.6e-4 * re**1.38)
+
+
+def test_drag_law_langmuir_blodgett_table_i():
+    """L&B Table I law: exact at its nodes, Stokes below Re = 0.01; eq. 22 is within 8 % of it up to Re = 3500
+    (THEORY.md §3) but 8 % low at Re = 1e4 (where phi = 1e6 rows of Table II reach)."""
+    f = drag_factor(LB_TABLE_I_RE, "langmuir_blodgett_table")
+    assert np.allclose(f, LB_TABLE_I_CDRE24, rtol=1e-12)
+    assert drag_factor(np.array([1e-3]), "langmuir_blodgett_table")[0] == 1.0
+    m = LB_TABLE_I_RE <= 3500
+    eq22 = drag_factor(LB_TABLE_I_RE[m])
+    assert np.max(np.abs(eq22 / LB_TABLE_I_CDRE24[m] - 1)) < 0.085  # 8.2 % high at Re = 350
+    assert drag_factor(np.array([1e4]))[0] / 166.3 - 1 < -0.07
+
+
+@pytest.mark.parametrize("phi,K", [(1000, 1.6), (1e6, 6.25), (0, 0.4)])
+def test_cylinder_beta0_matches_exact_flow_linearisation(phi, K):
+    """The trajectory solver's beta0 (panel flow, RK4, panel-averaged dy0/ds) against an independent oracle: the
+    droplet equations linearised about the stagnation streamline of the exact potential flow (DOP853)."""
+    assert cylinder_case(K, phi)["beta0"] == pytest.approx(beta0_stagnation_ode(K, phi), rel=5e-3)
 
 
 def test_terminal_slip_balances_gravity():
@@ -39,21 +60,37 @@ def test_cylinder_vs_langmuir_blodgett(lb_table, phi, K):
     row = lb_table[(lb_table.phi == phi) & np.isclose(lb_table.K, K)].iloc[0]
     r = cylinder_case(K, phi)
     assert r["em"] == pytest.approx(row.Em_total_collection_efficiency, rel=0.03)
-    # beta0: the converged solution runs up to ~4 % above L&B's 1946 values at moderate K (LEWICE does the
-    # same: +3-4 % on the NASA CR-4257 cylinders, THEORY.md §10), so beta0 is held to 5 % here; the
-    # per-row errors are in reports/validation/accretion.
+    # beta0: the solution (verified against the exact-flow linearisation above) runs up to ~5 % above L&B's
+    # tabulated values at moderate K (LEWICE does the same: +3-4 % on the NASA CR-4257 cylinders, THEORY.md
+    # §10), so beta0 is held to 5 % here; the per-row errors are in reports/validation/accretion.
     assert r["beta0"] == pytest.approx(row.beta0_stagnation_local_efficiency, rel=0.05)
     assert r["theta_max_deg"] == pytest.approx(row.theta_max_deg_impingement_limit_angle, rel=0.03)
 
 
+def test_table_ii_em_is_lb_correlation_output(lb_table):
+    """Table II Em reproduces L&B's own empirical equations (eqs. 33 + Table V, 34, 42-43) to 2 % in >= 90 % of the
+    rows with Em >= 0.05: the table is smoothed correlation output, which is why exact trajectories cannot
+    match every row to 3 % (report section 1)."""
+    big = lb_table[lb_table.Em_total_collection_efficiency >= 0.05]
+    rel = [abs(lb_em_correlation(r.K, r.phi)[0] / r.Em_total_collection_efficiency - 1) for _, r in big.iterrows()]
+    assert np.mean(np.array(rel) <= 0.02) >= 0.90
+
+
 @pytest.mark.slow
 def test_cylinder_full_table(lb_table):
-    """Every row with Em >= 0.05 (below that the band is a few 1e-3 radii and L&B's 3-digit values are too coarse)."""
-    rel = []
+    """Every row with Em >= 0.05 (below that the band is a few 1e-3 radii and L&B's 3-digit values are too coarse).
+    Before the Table I drag and 1200 panels: Em 79 % of rows within 3 % (max 17 %), theta 92 %."""
+    rel = {"em": [], "beta0": [], "theta_max_deg": []}
+    cols = {"em": "Em_total_collection_efficiency", "beta0": "beta0_stagnation_local_efficiency",
+            "theta_max_deg": "theta_max_deg_impingement_limit_angle"}
     for _, row in lb_table[lb_table.Em_total_collection_efficiency >= 0.05].iterrows():
         r = cylinder_case(row.K, row.phi)
-        rel.append(abs(r["em"] / row.Em_total_collection_efficiency - 1))
-    assert np.median(rel) < 0.03
+        for q in rel:
+            rel[q].append(abs(r[q] / row[cols[q]] - 1))
+    em, b0, th = (np.array(rel[q]) for q in ("em", "beta0", "theta_max_deg"))
+    assert np.median(em) < 0.01 and np.mean(em <= 0.03) >= 0.82 and em.max() < 0.12
+    assert np.median(th) < 0.005 and np.mean(th <= 0.03) >= 0.91
+    assert np.median(b0) < 0.015 and np.mean(b0 <= 0.03) >= 0.70
 
 
 @pytest.fixture(scope="module")

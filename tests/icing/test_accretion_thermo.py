@@ -83,16 +83,38 @@ def aih(reference_dir):
     return pd.read_csv(reference_dir / "lewice" / "validation" / "aih_tables2-5to2-8_20cm_cylinder_stagnation_heat_balance.csv")
 
 
-def test_aih_20cm_cylinder_tables(aih):
-    """AIH Tables 2-5..2-8: freezing fraction and the six energy shares (standard computational model)."""
+@pytest.fixture(scope="module")
+def aih_fig2_43(reference_dir):
+    f = pd.read_csv(reference_dir / "lewice" / "validation" / "aih_fig2-43_cylinder_beta0_vs_K0_digitized.csv")
+    return f.K0.to_numpy(), f.beta0_cylinder.to_numpy()
+
+
+def test_aih_20cm_cylinder_tables(aih, aih_fig2_43):
+    """AIH Tables 2-5..2-8: freezing fraction and the six energy shares (standard computational model as printed,
+    beta0 from the handbook's Fig. 2-43). Before the model was made the handbook's own (r = Pr^1/2, Chilton-Colburn
+    evaporation, beta0 at 2 K0) the figures were median |dn| 0.036, max 0.103, 58 % of rows within 0.05."""
     dn, dpct = [], []
     for _, r in aih.iterrows():
-        b = cylinder_stagnation(r.V_mps, r.T_C + 273.15, r.LWC_gm3, r.MVD_um, beta0_convention="aih_fig2_43")
+        b = cylinder_stagnation(r.V_mps, r.T_C + 273.15, r.LWC_gm3, r.MVD_um, model="aih", beta0_convention="curve",
+                                beta0_curve=aih_fig2_43)
         dn.append(b.freezing_fraction - r.freezing_fraction_n)
         pct = np.array(list(b.percentages().values()))
         dpct.append(pct - r.iloc[6:].to_numpy(float))
     dn = np.abs(np.array(dn))
     dpct = np.abs(np.array(dpct))
-    assert np.median(dn) < 0.05           # freezing fraction within 0.05 (5 % of its range) in the median
-    assert np.max(dn) < 0.12            # worst rows (n near 1 and near 0) are off by ~0.1: see the report
-    assert np.all(np.median(dpct, axis=0) < 5.0)  # every energy share within 5 points in the median
+    assert np.median(dn) < 0.03
+    assert np.max(dn) < 0.07              # the -26 C rows: see the report (table intercept of n vs 1/LWC)
+    assert np.mean(dn <= 0.05) >= 0.80
+    assert np.all(np.median(dpct, axis=0) < 1.5)  # every energy share within 1.5 points in the median
+
+
+def test_aih_stagnation_recovery_is_total_temperature():
+    """At the stagnation line the edge is at T0, so the aero heating is h V^2/(2 cp) (r = 1, AIAA 2002 eq. 17)."""
+    b = cylinder_stagnation(100.0, 250.0, 0.5, 20.0, model="aih", beta0=0.5)
+    assert b.q_aero == pytest.approx(b.htc * 100.0**2 / (2 * 1006.0), rel=1e-12)
+    # energy balance closes: sources = sinks
+    assert b.q_aero + b.q_freeze + b.q_ke == pytest.approx(b.q_conv + b.q_evap + b.q_warm, rel=1e-9)
+    # rime (n = 1 at -30 C, low LWC): the surface temperature is solved below T_m and the balance still closes
+    c = cylinder_stagnation(70.0, 243.15, 0.1, 20.0, model="aih", beta0=0.5)
+    assert c.freezing_fraction == 1.0 and c.surface_temperature < 273.15
+    assert c.q_aero + c.q_freeze + c.q_ke == pytest.approx(c.q_conv + c.q_evap + c.q_warm, rel=1e-6)

@@ -8,8 +8,10 @@ gravity, no lift, incompressible carrier flow), in the non-dimensional form of T
     du_p/dt = (cd Re / 24) / K * (u - u_p) + G * g_hat,
     K = rho_w d^2 V / (18 mu L_ref),   Re = rho_a |u - u_p| V d / mu = Re_inf |u - u_p|,   G = g L_ref / V^2.
 
-Drag law: Langmuir & Blodgett (1946) eq. 22, cd Re/24 = 1 + 0.197 Re^0.63 + 2.6e-4 Re^1.38 (default; within 8 %
-of L&B Table I for Re <= 3500), or Schiller-Naumann (cd = 24/Re (1 + 0.15 Re^0.687), 0.44 above Re = 1000).
+Drag law: Langmuir & Blodgett (1946) eq. 22, cd Re/24 = 1 + 0.197 Re^0.63 + 2.6e-4 Re^1.38 (default; 1-8 % above
+L&B Table I for Re <= 3500, 8.2 % at Re = 350, and 8 % below it at Re = 1e4), L&B's Table I itself
+("langmuir_blodgett_table": log-Re interpolation, 0.01 <= Re <= 1.6e5; the drag behind L&B's Table II, used for
+that validation), or Schiller-Naumann (cd = 24/Re (1 + 0.15 Re^0.687), 0.44 above Re = 1000).
 
 Release point (LEWICE): upstream where the air speed is within 0.1 % of V_inf on a vertical sweep (capped at
 ``max_release`` body lengths); initial drop velocity = V_inf + terminal settling velocity.
@@ -37,6 +39,25 @@ from scipy.interpolate import PchipInterpolator
 from .panel import FAR_FIELD, PanelSolution, vel_point, velocity
 
 
+# Langmuir & Blodgett (1946) Table I: cd Re/24 of a sphere against the drop Reynolds number (the drag L&B used for
+# Table II; their eq. 22 is a fit to it, within 8.2 % for Re <= 3500 and 8 % low at Re = 1e4). Values as transcribed
+# in icinganalysis `langmuir_blodgett_table_i.py` (public-domain data of AAF TR 5418). Interpolated linearly in
+# log Re; Stokes (1) below Re = 0.01; valid to Re = 1.6e5 (held constant beyond). Eq. 22 is 1-8 % above it for
+# Re <= 3500 (8.2 % at Re = 350).
+LB_TABLE_I_RE = np.array([
+    0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 1, 1.2, 1.4, 1.6, 1.8, 2, 2.5, 3, 3.5, 4, 5, 6, 8, 10, 12, 14, 16, 18,
+    20, 25, 30, 35, 40, 50, 60, 80, 100, 120, 140, 160, 180, 200, 250, 300, 350, 400, 500, 600, 800, 1000,
+    1200, 1400, 1600, 1800, 2000, 2500, 3000, 3500, 4000, 5000, 6000, 8000, 10000, 12000, 14000, 16000, 18000,
+    20000, 25000, 30000, 35000, 40000, 50000, 60000, 80000, 100000, 120000, 140000, 160000])
+LB_TABLE_I_CDRE24 = np.array([
+    1, 1.009, 1.018, 1.037, 1.073, 1.108, 1.142, 1.176, 1.201, 1.225, 1.248, 1.267, 1.285, 1.332, 1.374, 1.412,
+    1.447, 1.513, 1.572, 1.678, 1.782, 1.901, 2.009, 2.109, 2.198, 2.291, 2.489, 2.673, 2.851, 3.013, 3.327, 3.6,
+    4.11, 4.59, 5.01, 5.4, 5.76, 6.16, 6.52, 7.38, 8.26, 9.0, 9.82, 11.46, 12.97, 15.81, 18.62, 21.3, 24, 26.9,
+    29.8, 32.7, 40.4, 47.8, 55.6, 63.7, 80, 96.8, 130.6, 166.3, 204, 243, 285, 325, 365, 470, 574, 674, 778, 980,
+    1175, 1552, 1905, 2234, 2549, 2851])
+_LB_LOG_RE = np.log(LB_TABLE_I_RE)
+
+
 class TrajectoryError(RuntimeError):
     """Trajectory integration or limit search failed (non-converged, no impingement found...)."""
 
@@ -50,7 +71,7 @@ class DropletParams:
     K : inertia parameter rho_w d^2 V / (18 mu L_ref) with L_ref the geometry length unit.
     re_inf : free-stream drop Reynolds number rho_a V d / mu.
     gravity : g L_ref / V^2 (acts along -y of the flow frame); 0 to neglect gravity.
-    drag_law : "langmuir_blodgett" (L&B eq. 22) or "schiller_naumann".
+    drag_law : "langmuir_blodgett" (L&B eq. 22), "langmuir_blodgett_table" (L&B Table I) or "schiller_naumann".
     """
 
     K: float
@@ -60,12 +81,15 @@ class DropletParams:
 
 
 def drag_factor(re: NDArray[np.float64], law: str = "langmuir_blodgett") -> NDArray[np.float64]:
-    """cd Re / 24 for a sphere (L&B 1946 eq. 22 or Schiller-Naumann); see module docstring."""
+    """cd Re / 24 for a sphere (L&B 1946 eq. 22 or Table I, or Schiller-Naumann); see module docstring."""
     re = np.asarray(re, dtype=float)
     if law == "langmuir_blodgett":
         return 1.0 + 0.197 * re**0.63 + 2.6e-4 * re**1.38
     if law == "schiller_naumann":
         return np.where(re < 1000.0, 1.0 + 0.15 * re**0.687, 0.44 * re / 24.0)
+    if law == "langmuir_blodgett_table":
+        return np.where(re > LB_TABLE_I_RE[0], np.interp(np.log(np.maximum(re, 1e-300)), _LB_LOG_RE,
+                                                         LB_TABLE_I_CDRE24), 1.0)
     raise ValueError(f"unknown drag law {law!r}")
 
 
@@ -115,6 +139,10 @@ def _segment_hits(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
 def _drag(re, law):  # pragma: no cover - numba
     if law == 0:
         return 1.0 + 0.197 * re**0.63 + 2.6e-4 * re**1.38
+    if law == 2:
+        if re <= 0.01:
+            return 1.0
+        return np.interp(np.log(re), _LB_LOG_RE, LB_TABLE_I_CDRE24)
     if re < 1000.0:
         return 1.0 + 0.15 * re**0.687
     return 0.44 * re / 24.0
@@ -199,7 +227,7 @@ class TrajectorySolver:
         self.max_step = max_step * self.size
         self.max_steps = max_steps
         self.wrap = np.concatenate([[0.0], np.cumsum(sol.length)])
-        self._law = {"langmuir_blodgett": 0, "schiller_naumann": 1}[params.drag_law]
+        self._law = {"langmuir_blodgett": 0, "schiller_naumann": 1, "langmuir_blodgett_table": 2}[params.drag_law]
         self.x_release = self._release_x(max_release)
         self.w_term = terminal_slip(params)
 
