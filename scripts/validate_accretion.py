@@ -113,9 +113,13 @@ def naca_section(ref: Path, out: Path) -> tuple[str, dict]:
     bm = pd.read_csv(v / "aih_fig2-12_naca0012_aoa0_betamax_vs_K0_digitized.csv")
     k0s = sorted(set(em.K0) | set(bm.K0))
     rows = []
+    alt = {}
     for k0 in k0s:
         c = naca0012_case(k0)
-        rows.append({"K0": k0, "Em": c["em"], "Em_ref": float(np.interp(k0, em.K0, em.Em)) if k0 in set(em.K0) else np.nan,
+        c2 = naca0012_case(k0, sweep="chord")
+        if k0 in set(em.K0):
+            alt[k0] = 100 * (c2["em"] / float(em.Em[em.K0 == k0].iloc[0]) - 1)
+        rows.append({"K0": k0, "d_um": c["d_um"], "re_drop": c["re"], "Em_chord_sweep": c2["em"], "Em": c["em"], "Em_ref": float(np.interp(k0, em.K0, em.Em)) if k0 in set(em.K0) else np.nan,
                      "beta_max": c["beta_max"],
                      "beta_max_ref": float(np.interp(k0, bm.K0, bm.beta_max)) if k0 in set(bm.K0) else np.nan})
     df = pd.DataFrame(rows)
@@ -126,6 +130,9 @@ def naca_section(ref: Path, out: Path) -> tuple[str, dict]:
                  "max_abs_err_pct": float(np.nanmax(np.abs(df[f"{q}_err_pct"]))),
                  "within_5pct": float(np.nanmean(np.abs(df[f"{q}_err_pct"].dropna()) <= 5.0))}
              for q in ("Em", "beta_max")}
+    a = np.abs(np.array(list(alt.values())))
+    stats["Em_chord_sweep"] = {"median_abs_err_pct": float(np.median(a)), "max_abs_err_pct": float(a.max()),
+                               "within_5pct": float(np.mean(a <= 5.0))}
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.semilogx(df.K0, df.Em, "b-o", ms=3, label="Em workbench")
     ax.semilogx(em.K0, em.Em, "bs", mfc="none", label="Em AIH Fig. 2-11")
@@ -137,10 +144,16 @@ def naca_section(ref: Path, out: Path) -> tuple[str, dict]:
     fig.savefig(out / "naca0012_aih.png", dpi=110)
     plt.close(fig)
     md = ["## 2. NACA 0012, alpha = 0, vs Aircraft Icing Handbook Figs. 2-11 / 2-12", "",
-          "K0 = (lambda/lambda_s) rho_w d^2 V / (18 mu c) (AIH Example 2-2 free stream, chord varied).", "",
+          "K0 = (lambda/lambda_s) rho_w d^2 V / (18 mu c): the AIH Example 2-2 airfoil and free stream (c = 0.9449 m, "
+          "V = 102.89 m/s, T = 241.5 K, p = 69681.6 Pa) with the drop size setting K0 (7.6-143 um, drop Re 50-950), "
+          "the handbook's own framing of K0 against MVD at a given chord (AIH Fig. 2-4, Example 2-2). "
+          "`Em (chord sweep)` = the previous convention: the Example 2-2 20 um drop (Re = 133) with the chord varied. "
+          "The two differ only where K0 similarity is loose: at K0 = 0.01 Em is 0.040 / 0.045 / 0.048 for a drop Re "
+          "of 20 / 53 / 133, so the figure's unstated Re matters there by more than the 5 % target.", "",
           "| quantity | median abs. error | points within 5 % | max abs. error |", "|---|---|---|---|"]
     for q, s in stats.items():
-        md.append(f"| {q} | {s['median_abs_err_pct']:.2f} % | {100 * s['within_5pct']:.0f} % | {s['max_abs_err_pct']:.1f} % |")
+        md.append(f"| {q.replace('_chord_sweep', ' (chord sweep)')} | {s['median_abs_err_pct']:.2f} % | "
+                  f"{100 * s['within_5pct']:.0f} % | {s['max_abs_err_pct']:.1f} % |")
     md += ["", "![naca](naca0012_aih.png)", "", "Per point: `naca0012_aih.csv`.", ""]
     return "\n".join(md), stats
 

@@ -100,12 +100,23 @@ def aih_curves(reference_dir):
             pd.read_csv(v / "aih_fig2-12_naca0012_aoa0_betamax_vs_K0_digitized.csv"))
 
 
-@pytest.mark.parametrize("k0", [0.05, 0.2, 1.0])
+@pytest.mark.parametrize("k0", [0.01, 0.02, 0.05, 0.2, 1.0])
 def test_naca0012_vs_aircraft_icing_handbook(aih_curves, k0):
+    """5 % at every digitised K0 (the Example 2-2 chord, drop size setting K0). With the chord sweep at a fixed
+    20 um drop the small-K0 points were 6-8 % high (K0 similarity is loose there, see naca0012_case)."""
     em_ref, bm_ref = aih_curves
     r = naca0012_case(k0)
     assert r["em"] == pytest.approx(float(np.interp(k0, em_ref.K0, em_ref.Em)), rel=0.05)
     assert r["beta_max"] == pytest.approx(float(np.interp(k0, bm_ref.K0, bm_ref.beta_max)), rel=0.05)
+
+
+def test_naca0012_k0_similarity_depends_on_drop_reynolds_number():
+    """At the same small K0 the collection efficiency still depends on the drop Re (the reason the sweep convention
+    matters at K0 = 0.01): the fixed-20-um chord sweep (Re = 133) catches > 5 % more than the Example 2-2 chord
+    with 7.6 um drops (Re = 50)."""
+    a, b = naca0012_case(0.01, sweep="chord"), naca0012_case(0.01)
+    assert a["re"] == pytest.approx(133, rel=0.01) and b["re"] == pytest.approx(50, rel=0.02)
+    assert a["em"] / b["em"] - 1 > 0.05
 
 
 def test_impingement_limits_bracket_and_beta_integral():

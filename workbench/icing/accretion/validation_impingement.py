@@ -19,7 +19,8 @@ Sources
   Em >= 0.05, report section 1).
 * NACA 0012 at alpha = 0: AIH (DOT/FAA/CT-88/8-1) Figs. 2-11/2-12 conventions, K0 = (lambda/lambda_s) K with
   the chord-based K = rho_w d^2 V / (18 mu c) and lambda/lambda_s from Anderson eq. 3.12; the AIH Example 2-2
-  free stream (V = 102.89 m/s, d = 20 um, T = 241.5 K, p = 69681.6 Pa) fixes Re and the chord sets K0.
+  airfoil and free stream (c = 0.9449 m, V = 102.89 m/s, T = 241.5 K, p = 69681.6 Pa) with the drop size
+  setting K0 (default), or the Example 2-2 20 um drop with the chord setting K0 (see ``naca0012_case``).
   Em = captured release height / projected height (0.12 c).
 """
 
@@ -125,18 +126,34 @@ def cylinder_case(K: float, phi: float, n_panels: int = 1200, npl: int = 40,
             "theta_max_deg": float(np.degrees(0.5 * (imp.s_up - imp.s_low)))}
 
 
-AIH_FREESTREAM = {"v": 102.89, "d_um": 20.0, "t": 241.5, "p": 69681.6}
+AIH_FREESTREAM = {"v": 102.89, "d_um": 20.0, "t": 241.5, "p": 69681.6, "chord": 0.9449}
 
 
-def naca0012_case(k0: float, npl: int = 40) -> dict[str, float]:
-    """Em and beta_max of a NACA 0012 at alpha = 0 for the AIH modified inertia parameter K0."""
+def naca0012_case(k0: float, npl: int = 40, sweep: str = "drop_size") -> dict[str, float]:
+    """Em and beta_max of a NACA 0012 at alpha = 0 for the AIH modified inertia parameter K0.
+
+    ``sweep`` sets how K0 is reached, which matters because K0 similarity is only approximate at small K0 (at
+    K0 = 0.01 Em is 0.040 / 0.045 / 0.048 for a drop Reynolds number of 20 / 53 / 133): "drop_size" = the AIH
+    Example 2-2 airfoil and free stream (c = 0.9449 m, V = 102.89 m/s, T = 241.5 K, p = 69681.6 Pa) with the
+    drop diameter solved for K0 = (lambda/lambda_s) rho_w d^2 V / (18 mu c) -- the handbook's own framing of K0 as
+    a function of MVD for a given chord (AIH Fig. 2-4, Example 2-2); "chord" = the Example 2-2 20 um drop
+    (Re = 133) with the chord varied.
+    """
+    from scipy.optimize import brentq
+
     f = AIH_FREESTREAM
     mu = float(pr.mu_air(f["t"]))
     rho = f["p"] / (pr.R_AIR * f["t"])
-    d = f["d_um"] * 1e-6
+    if sweep == "chord":
+        d = f["d_um"] * 1e-6
+    elif sweep == "drop_size":
+        d = brentq(lambda dd: pr.RHO_WATER * dd**2 * f["v"] / (18 * mu * f["chord"]) * lambda_ratio(rho * f["v"] * dd / mu)
+                   - k0, 1e-8, 1e-2, xtol=1e-14)
+    else:
+        raise ValueError(f"unknown sweep {sweep!r}")
     re = rho * f["v"] * d / mu
     k = k0 / lambda_ratio(re)
     x, y = repanel(*naca4_symmetric(0.12, 300), 4e-4)
     sol = solve_panels(x, y, 0.0)
     imp = impingement(sol, DropletParams(K=k, re_inf=re), npl=npl)
-    return {"em": imp.em, "beta_max": float(imp.beta.max()), "K": k, "re": re}
+    return {"em": imp.em, "beta_max": float(imp.beta.max()), "K": k, "re": re, "d_um": d * 1e6}
