@@ -383,11 +383,44 @@ def test_specialised_kernel_matches_generic(tmp_path, monkeypatch):
     ref = db.compile(g)
     kw = dict(alpha_deg=np.linspace(-8, 24, 17), beta_deg=np.linspace(-12, 12, 17), rudder_deg=np.linspace(-25, 25, 17),
               mach=0.3, altitude_m=ALT, r_rad_s=0.1)
-    a, b = ref.evaluate(**kw), gen.evaluate(**kw)
+    a, b = ref.evaluate(**kw), gen.evaluate(breakdown=False, **kw)   # totals: the generated kernel
     np.testing.assert_allclose(b.wind.values, a.wind.values, atol=1e-14)
-    np.testing.assert_allclose(b.breakdown.values, a.breakdown.values, atol=1e-14)
+    np.testing.assert_allclose(b.body.values, a.body.values, atol=1e-14)
     assert a.extrapolation.equals(b.extrapolation) and len(a.extrapolation) > 0
+    full = gen.evaluate(**kw)   # the breakdown runs the generic kernel on the full routing
+    np.testing.assert_allclose(full.breakdown.values, a.breakdown.values, atol=1e-14)
+    np.testing.assert_allclose(full.wind.values, b.wind.values, atol=1e-14)
     one = gen.evaluate_one(alpha_deg=3.0, beta_deg=-2.0, mach=0.3, altitude_m=ALT)
     np.testing.assert_allclose(one["body"], ref.evaluate_one(alpha_deg=3.0, beta_deg=-2.0, mach=0.3, altitude_m=ALT)["body"],
                                atol=1e-14)
     assert list(tmp_path.glob("databank_kernels/k_*.py"))
+
+
+def test_specialised_kernel_zero_policy_mach_and_error_policy(tmp_path, monkeypatch):
+    """Generated kernel vs generic on the paths its code generation changes: a zero-policy axis
+    (ground effect above its grid), the Mach factor of 3.5.7 on the totals routing, the per-state
+    out-of-range mask, and an error-policy axis (same error, same message)."""
+    monkeypatch.setenv("WORKBENCH_CACHE", str(tmp_path))
+    hob = np.array([0.05, 0.2, 0.5, 1.0])
+    ang = make_table("ge_ang", {"height_over_span": hob}, {"dalpha_wb_deg": -0.5 * (1 - hob)}, extrapolation="clamp/zero")
+    inc = make_table("ge_inc", {"height_over_span": hob}, {"CD": -0.004 * (1 - hob)}, extrapolation="clamp/zero")
+    db = h.baseline_db([ang, inc, _mach_table("wing_mach"), _ss_table("wing_ss", 1.0)],
+                       [Term("wing", "ground_effect_angles", "ge_ang"), Term("wing", "ground_effect", "ge_inc"),
+                        Term("wing", "mach", "wing_mach"), Term("wing", "sideslip", "wing_ss")], mach_reference=MREF)
+    g = h.geometry()
+    gen, ref = db.compile(g, specialise=True), db.compile(g)
+    n = 40
+    kw = dict(alpha_deg=np.linspace(-10, 26, n), beta_deg=np.linspace(-9, 9, n), mach=np.linspace(0.15, 0.45, n),
+              altitude_m=np.linspace(0.5, 60.0, n), ground_altitude_m=0.0)
+    a, b = ref.evaluate(**kw), gen.evaluate(breakdown=False, **kw)
+    np.testing.assert_allclose(b.wind.values, a.wind.values, atol=1e-14)
+    np.testing.assert_allclose(b.stability.values, a.stability.values, atol=1e-14)
+    assert a.extrapolation.equals(b.extrapolation)
+    assert set(a.extrapolation["table"]) >= {"ge_ang", "ge_inc"}
+    assert np.ptp(a.breakdown.sel(component="wing", effect="mach", coefficient="CL").values) > 1e-3   # Mach scaling active
+    strict = make_table("wing_strict", {"alpha_deg": h.ALPHA}, {"CL": 0.1 * h.ALPHA}, extrapolation="error")
+    from workbench.databank import Databank
+    sdb = Databank("s", h.COMPONENTS[:1], {"wing_strict": strict}, [Term("wing", "baseline", "wing_strict")])
+    for comp in (sdb.compile(g, specialise=True), sdb.compile(g)):
+        with pytest.raises(DatabankError, match=r"table 'wing_strict', axis 'alpha_deg': state 1: lookup outside"):
+            comp.evaluate(breakdown=False, alpha_deg=[0.0, 25.0], mach=0.2)

@@ -37,29 +37,59 @@ from workbench.databank.kernel import (_ISA_T0, _ISA_L, _ISA_H11, _ISA_T11, _ISA
 '''
 
 
-def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, ind: str) -> list[str]:
+def _signed(bits: int) -> int:
+    """A 64-bit mask as the int64 value numba stores."""
+    return bits - (1 << 64) if bits >= 1 << 63 else bits
+
+
+def _axis_bit(ax: int) -> int:
+    """Bit of axis ``ax`` in the kernel's per-state out-of-range mask ``AQM`` (axes >= 63 share bit 63)."""
+    return _signed(1 << min(ax, 63))
+
+
+def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, ind: str,
+                  acc: set[int]) -> list[str]:
     """Source lines of one fused lookup for state ``s`` (inside ``for s in range(m):``).
 
     The cell index, fraction, out-of-range code and mirror sign of each axis come from the shared
     axis arrays ``AI``/``AT``/``AQ``/``AF`` the kernel fills once per state (kernel ``AXD``/``LKA``).
+    Outputs routed to the accumulator cell 0 (totals routing) are added to the local ``a0``..``a5``
+    (``acc`` collects the coefficients used); the others go to ``CELL``/``KF``/``GA`` as in the
+    generic kernel. A zero-policy axis skips the rest of the lookup (flag ``ok``).
     """
     nax = int(LK[li, K.LK_NAX])
     nout = int(LK[li, K.LK_NOUT])
     doff = int(LK[li, K.LK_DOFF])
     mirror = int(LK[li, K.LK_MIRROR])
     o0 = int(LK[li, K.LK_OSTART])
-    L: list[str] = []
+    mask = 0
+    for k in range(nax):
+        mask |= _axis_bit(int(LKA[li, k]))
+    L: list[str] = [f"{ind}ok = True"]
+    if nax:
+        # per-axis out-of-range checks only when the state's mask says one of these axes is out
+        L.append(f"{ind}if qm & np.int64({_signed(mask)}):")
+        inner = ind + "    "
+        for k in range(nax):
+            a = int(LKA[li, k])
+            body = [f"q = AQ[{a}, s]",
+                    "if q != 0:", f"    counts[{li}, {k}] += 1",
+                    "    if q == 3:",
+                    "        err[0] = ERR_RANGE", "        err[1] = c0 + s", f"        err[2] = {li}",
+                    f"        err[3] = {k}", "        return",
+                    "    if q == 2:", "        ok = False"]
+            if k == 0:
+                L += [f"{inner}{b}" for b in body]
+            else:
+                L.append(f"{inner}if ok:")
+                L += [f"{inner}    {b}" for b in body]
+    L.append(f"{ind}if ok:")
+    ind2 = ind + "    "
     for k in range(nax):
         a = int(LKA[li, k])
-        L += [f"{ind}q{k} = AQ[{a}, s]",
-              f"{ind}if q{k} != 0:", f"{ind}    counts[{li}, {k}] += 1",
-              f"{ind}    if q{k} == 3:",
-              f"{ind}        err[0] = ERR_RANGE", f"{ind}        err[1] = c0 + s", f"{ind}        err[2] = {li}",
-              f"{ind}        err[3] = {k}", f"{ind}        return",
-              f"{ind}    if q{k} == 2:", f"{ind}        continue",
-              f"{ind}i{k} = AI[{a}, s]", f"{ind}t{k} = AT[{a}, s]"]
+        L += [f"{ind2}i{k} = AI[{a}, s]", f"{ind2}t{k} = AT[{a}, s]"]
     if mirror >= 0:
-        L.append(f"{ind}sg = AF[{int(LKA[li, mirror])}, s]")
+        L.append(f"{ind2}sg = AF[{int(LKA[li, mirror])}, s]")
     # corner offsets and weights
     lens = [int(LK[li, K.LK_GLEN + k]) for k in range(nax)]
     strides = []
@@ -69,7 +99,7 @@ def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: 
             st *= lens[kk]
         strides.append(st)
     base = " + ".join([str(doff)] + [f"i{k} * {strides[k]}" for k in range(nax)])
-    L.append(f"{ind}bq = np.uint64({base})  # unsigned: no negative-index wraparound test")
+    L.append(f"{ind2}bq = np.uint64({base})  # unsigned: no negative-index wraparound test")
     corners = []
     for corner in range(1 << nax):
         off = 0
@@ -79,68 +109,126 @@ def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: 
             off += bit * strides[k]
             w.append(f"t{k}" if bit else f"(1.0 - t{k})")
         wname = f"w{corner}"
-        L.append(f"{ind}{wname} = {' * '.join(w) if w else '1.0'}")
+        L.append(f"{ind2}{wname} = {' * '.join(w) if w else '1.0'}")
         corners.append((wname, off))
     for j in range(nout):
         o = o0 + j
         kind, cell, coef, odd, neg, mult = (int(v) for v in OI[o])
         expr = " + ".join(f"{w} * data[bq + np.uint64({off + j})]" for w, off in corners)
-        L.append(f"{ind}v = {expr}")
+        L.append(f"{ind2}v = {expr}")
         if odd:
-            L.append(f"{ind}v *= sg")
+            L.append(f"{ind2}v *= sg")
         if neg:
-            L.append(f"{ind}v = -v")
+            L.append(f"{ind2}v = -v")
         if mult >= 0:
-            L.append(f"{ind}v *= VAR[{mult}, s]")
+            L.append(f"{ind2}v *= VAR[{mult}, s]")
+
+        def add(cf: int, term: str = "v") -> None:
+            if cell == 0:
+                acc.add(cf)
+                L.append(f"{ind2}a{cf} += {term}")
+            else:
+                L.append(f"{ind2}CELL[{cell}, {cf}, s] += {term}")
+
         if kind == K.OUT_ADD:
-            L.append(f"{ind}CELL[{cell}, {coef}, s] += v")
+            add(coef)
         elif kind == K.OUT_MACH:
-            L.append(f"{ind}KF[{cell}, {coef}, s] = v")
+            L.append(f"{ind2}KF[{cell}, {coef}, s] = v")
         elif kind == K.OUT_ANGLE_WB:
-            L.append(f"{ind}GA[0, s] += v")
+            L.append(f"{ind2}GA[0, s] += v")
         elif kind == K.OUT_ANGLE_HT:
-            L.append(f"{ind}GA[1, s] += v")
+            L.append(f"{ind2}GA[1, s] += v")
         else:
-            L.append(f"{ind}CELL[{cell}, {coef}, s] += v")
+            add(coef)
             if coef == 2:
-                L.append(f"{ind}CELL[{cell}, 3, s] -= v * {float(OF[o])!r}")
+                add(3, f"-(v * {float(OF[o])!r})")
             elif coef == 0:
-                L.append(f"{ind}CELL[{cell}, 5, s] += v * {float(OF[o])!r}")
+                add(5, f"v * {float(OF[o])!r}")
     return L
 
 
-def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray) -> str:
+#: fused lookups per generated function (one loop over the states of a chunk each): larger groups
+#: keep more sums in registers, smaller ones compile faster
+GROUP = 6
+
+
+def _axis_function(phase: int, AXD: np.ndarray, grid: np.ndarray) -> str:
+    """Source of ``_ax<phase>``: the searches of the distinct axes of a phase group, one straight-line
+    block per axis with its grid offset, length, policies and uniform-guess factor as literals."""
+    lines = ["@njit(cache=True, fastmath=FASTMATH)",
+             f"def _ax{phase}(VAR, AI, AT, AQ, AF, AQM, grid, m):",
+             "    for s in range(m):"]
+    n_axes = 0
+    for ax in range(AXD.shape[0]):
+        if int(AXD[ax, K.AX_GROUP]) != phase:
+            continue
+        n_axes += 1
+        v, mir, off, n, pl, pu = (int(AXD[ax, c]) for c in (K.AX_VAR, K.AX_MIRROR, K.AX_GOFF, K.AX_GLEN,
+                                                            K.AX_POL, K.AX_POLU))
+        ioff = int(AXD[ax, K.AX_IOFF])
+        inv = (n - 1) / (grid[off + n - 1] - grid[off])
+        lines.append(f"        x = VAR[{v}, s]")
+        if mir == 1:
+            lines += ["        f = -1.0 if x < 0.0 else 1.0", "        x *= f", f"        AF[{ax}, s] = f"]
+        lines += [f"        ii, tt, qq = _loc_guess(x, grid, {off}, {n}, {pl}, {pu}, {float(inv)!r}, {ioff})",
+                  f"        AI[{ax}, s] = ii", f"        AT[{ax}, s] = tt", f"        AQ[{ax}, s] = qq",
+                  "        if qq != 0:", f"            AQM[s] |= np.int64({_axis_bit(ax)})"]
+    if n_axes == 0:
+        lines.append("        pass")
+    return "\n".join(lines) + "\n"
+
+
+def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, AXD: np.ndarray,
+                    grid: np.ndarray) -> str:
     """Module source of ``evaluate_kernel`` specialised to these descriptor arrays.
 
-    Each fused lookup becomes one small jitted function ``_lk<i>`` (compiled separately, so the
-    compile time grows linearly with the number of lookups); the kernel calls them in phase order.
+    The axis searches of each phase group become one function ``_ax<phase>`` with literals; the
+    fused lookups of each phase are written, in groups of :data:`GROUP`, as small jitted functions
+    ``_g<i>`` (compiled separately, so the compile time grows linearly with the number of
+    lookups); an icing lookup gets a function of its own, called only when its condition is
+    selected. The kernel calls them in phase order.
     """
     src = inspect.getsource(K.evaluate_kernel.py_func)
+    a0 = src.index("                for ax in range(nax_u):\n                    if AXD[ax, AX_GROUP] != phase:")
+    a1 = src.index("            for li in range(nlk):\n                if LK[li, LK_PHASE] != phase:")
+    src = (src[:a0] + "                if phase == 0:\n                    _ax0(VAR, AI, AT, AQ, AF, AQM, grid, m)\n"
+           "                else:\n                    _ax1(VAR, AI, AT, AQ, AF, AQM, grid, m)\n" + src[a1:])
     start = src.index("            for li in range(nlk):\n                if LK[li, LK_PHASE] != phase:")
     end = src.index("        # ---------------------------------------------------------------- sums and frames")
     funcs: list[str] = []
     calls: list[str] = []
     for phase in range(3):
         calls.append(f"            if phase == {phase}:")
-        n_calls = 0
-        for li in range(LK.shape[0]):
-            if int(LK[li, K.LK_PHASE]) != phase:
-                continue
-            body = _lookup_block(li, LK, OI, OF, LKA, "        ")
+        lks = [li for li in range(LK.shape[0]) if int(LK[li, K.LK_PHASE]) == phase]
+        groups: list[list[int]] = []
+        for li in lks:
+            if int(LK[li, K.LK_ICING]) >= 0 or not groups or len(groups[-1]) >= GROUP \
+                    or int(LK[groups[-1][0], K.LK_ICING]) >= 0:
+                groups.append([li])
+            else:
+                groups[-1].append(li)
+        for grp in groups:
+            g = len(funcs)
+            acc: set[int] = set()
+            body: list[str] = []
+            for li in grp:
+                body += _lookup_block(li, LK, OI, OF, LKA, "        ", acc)
+            head = ["        qm = AQM[s]"] + [f"        a{c} = 0.0" for c in sorted(acc)]
+            tail = [f"        CELL[0, {c}, s] += a{c}" for c in sorted(acc)]
             funcs.append("@njit(cache=True, fastmath=FASTMATH)\n"
-                         f"def _lk{li}(VAR, CELL, KF, GA, AI, AT, AQ, AF, data, counts, err, m, c0):\n"
-                         "    for s in range(m):\n" + "\n".join(body) + "\n")
-            ic = int(LK[li, K.LK_ICING])
+                         f"def _g{g}(VAR, CELL, KF, GA, AI, AT, AQ, AF, AQM, data, counts, err, m, c0):\n"
+                         "    for s in range(m):\n" + "\n".join(head + body + tail) + "\n")
+            ic = int(LK[grp[0], K.LK_ICING])
             cond = f"icing_sel == {ic}" if ic >= 0 else "True"
             calls += [f"                if {cond}:",
-                      f"                    _lk{li}(VAR, CELL, KF, GA, AI, AT, AQ, AF, data, counts, err, m, c0)",
+                      f"                    _g{g}(VAR, CELL, KF, GA, AI, AT, AQ, AF, AQM, data, counts, err, m, c0)",
                       "                    if err[0] != 0:",
                       "                        return"]
-            n_calls += 1
-        if n_calls == 0:
+        if not groups:
             calls.append("                pass")
     src = src[:start] + "\n".join(calls) + "\n" + src[end:]
     src = src.replace("def evaluate_kernel(", "def evaluate_kernel_gen(", 1)
+    funcs = [_axis_function(0, AXD, grid), _axis_function(1, AXD, grid)] + funcs
     return _HEADER + "\n\n" + "\n\n".join(funcs) + "\n\n" + src
 
 
@@ -151,9 +239,10 @@ def _cache_dir() -> Path:
     return d
 
 
-def specialised_kernel(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray) -> Callable:
+def specialised_kernel(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, AXD: np.ndarray,
+                       grid: np.ndarray) -> Callable:
     """The generated kernel (same signature as :func:`kernel.evaluate_kernel`), cached on disk."""
-    src = generate_source(LK, OI, OF, LKA)
+    src = generate_source(LK, OI, OF, LKA, AXD, grid)
     kernel_src = inspect.getsource(K)
     key = hashlib.sha256((src + kernel_src).encode()).hexdigest()[:20]
     mod_name = f"workbench_databank_k_{key}"

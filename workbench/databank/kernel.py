@@ -238,10 +238,12 @@ def _loc(x, grid, off, n, pl, pu):
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH)
-def _loc_guess(x, grid, off, n, pl, pu, inv):
+def _loc_guess(x, grid, off, n, pl, pu, inv, ioff):
     """:func:`_loc` with the cell found from a guess: the uniform-grid index ``(x - g0) * inv``
     (``inv`` = (n - 1) / (g_last - g0)) walked to the cell with grid[i] <= x < grid[i+1] (i <= n-2).
-    The same cell as the bisection for any increasing grid; 0-1 steps on near-uniform grids."""
+    The same cell as the bisection for any increasing grid; 0-1 steps on near-uniform grids.
+    Inside the grid the fraction uses the stored reciprocal cell widths ``grid[ioff + i]``
+    (a multiplication instead of a division)."""
     g0 = grid[off]
     gn = grid[off + n - 1]
     if x >= g0 and x <= gn:
@@ -253,8 +255,7 @@ def _loc_guess(x, grid, off, n, pl, pu, inv):
             i -= 1
         while i < n - 2 and grid[np.uint64(off + i + 1)] <= x:
             i += 1
-        k = np.uint64(off + i)
-        return i, (x - grid[k]) / (grid[k + np.uint64(1)] - grid[k]), 0
+        return i, (x - grid[np.uint64(off + i)]) * grid[np.uint64(ioff + i)], 0
     return _loc(x, grid, off, n, pl, pu)
 
 
@@ -305,15 +306,23 @@ CHUNK = 256
 
 # ---- shared axis locations (one per distinct variable x grid x policy x mirror x phase group) ----
 AX_VAR, AX_MIRROR, AX_GOFF, AX_GLEN, AX_POL, AX_POLU, AX_GROUP = 0, 1, 2, 3, 4, 5, 6
-AX_WIDTH = 7
+AX_IOFF = 7   # reciprocal cell widths of the axis (n - 1 values, stored in the grid array)
+AX_WIDTH = 8
 
 
 @njit(cache=True)
-def _used_pairs(OI, mach_dst, ncell):
-    """(cell, coefficient) pairs of the breakdown that some output or the Mach scaling writes, in
-    ascending (cell, coefficient) order, without the last (moment-transfer) cell. The others stay
-    zero, so the kernel neither clears nor sums them (adding an exact zero changes no sum)."""
+def _used_pairs(OI, mach_src, mach_dst, mach_comp, ncell, ncomp):
+    """What the outputs write, so that the kernel touches nothing else.
+
+    Returns ``(pc, pj)``: the (cell, coefficient) pairs of the breakdown that some output or the
+    Mach scaling writes, in ascending (cell, coefficient) order, without the last (moment-transfer)
+    cell; ``(mq, mj)``: the Mach-scaling terms (declared term q, coefficient j) whose factor some
+    output writes and whose scaled cell is written; ``(kc, kj)``: the Mach factors written.
+    Everything else stays zero (or a factor of 1), so skipping it changes no result: adding an exact
+    zero changes no sum, and (K - 1) x 0 = 0.
+    """
     used = np.zeros((ncell, 6), np.bool_)
+    kf = np.zeros((ncomp, 6), np.bool_)
     for o in range(OI.shape[0]):
         k = OI[o, OI_KIND]
         if k == OUT_ADD or k == OUT_PROP:
@@ -323,9 +332,24 @@ def _used_pairs(OI, mach_dst, ncell):
                     used[OI[o, OI_CELL], 3] = True
                 elif OI[o, OI_COEF] == 0:
                     used[OI[o, OI_CELL], 5] = True
+        elif k == OUT_MACH:
+            kf[OI[o, OI_CELL], OI[o, OI_COEF]] = True
+    nm = 0
     for q in range(mach_dst.shape[0]):
         for j in range(6):
-            used[mach_dst[q], j] = True
+            if kf[mach_comp[q], j] and used[mach_src[q], j]:
+                nm += 1
+    mq = np.zeros(nm, np.int64)
+    mj = np.zeros(nm, np.int64)
+    nm = 0
+    for q in range(mach_dst.shape[0]):
+        for j in range(6):
+            if kf[mach_comp[q], j] and used[mach_src[q], j]:
+                mq[nm] = q
+                mj[nm] = j
+                nm += 1
+    for t in range(nm):
+        used[mach_dst[mq[t]], mj[t]] = True
     n = 0
     for cl in range(ncell - 1):
         for j in range(6):
@@ -340,7 +364,21 @@ def _used_pairs(OI, mach_dst, ncell):
                 pc[n] = cl
                 pj[n] = j
                 n += 1
-    return pc, pj
+    nk = 0
+    for cc in range(ncomp):
+        for j in range(6):
+            if kf[cc, j]:
+                nk += 1
+    kc = np.zeros(nk, np.int64)
+    kj = np.zeros(nk, np.int64)
+    nk = 0
+    for cc in range(ncomp):
+        for j in range(6):
+            if kf[cc, j]:
+                kc[nk] = cc
+                kj[nk] = j
+                nk += 1
+    return pc, pj, mq, mj, kc, kj
 
 
 @njit(cache=True, fastmath=FASTMATH)
@@ -385,6 +423,7 @@ def evaluate_kernel(
     AI = np.zeros((nax_u, CH), np.int64)
     AT = np.zeros((nax_u, CH))
     AQ = np.zeros((nax_u, CH), np.int64)
+    AQM = np.zeros(CH, np.int64)  # per state: bit min(axis, 63) set when that axis is out of range
     AF = np.ones((nax_u, CH))
     SG = np.zeros(CH)
     mxo = 1
@@ -395,7 +434,8 @@ def evaluate_kernel(
     WT = np.zeros((1 << MAXAX, CH))
     COFF = np.zeros(1 << MAXAX, np.int64)
     ST_ = np.zeros(MAXAX, np.int64)
-    pcell, pcoef = _used_pairs(OI, mach_dst, ncell)
+    pcell, pcoef, mq, mj, kfc, kfj = _used_pairs(OI, mach_src, mach_dst, mach_comp, ncell, ncomp)
+    nkf = kfc.shape[0]
     npair = pcell.shape[0]
     b = geo[G_B]
     c = geo[G_C]
@@ -497,13 +537,15 @@ def evaluate_kernel(
             j = pcoef[u]
             for s in range(m):
                 CELL[cl, j, s] = 0.0
-        for cc in range(ncomp):
-            for j in range(6):
-                for s in range(m):
-                    KF[cc, j, s] = 1.0
+        for u in range(nkf):
+            cc = kfc[u]
+            j = kfj[u]
+            for s in range(m):
+                KF[cc, j, s] = 1.0
         for s in range(m):
             GA[0, s] = 0.0
             GA[1, s] = 0.0
+            AQM[s] = 0
         # ---------------------------------------------------------------- table phases
         # 0 ground-effect angles (eqs 3.45, 3.48), 1 Mach factors (3.5.7), 2 coefficients
         for phase in range(3):
@@ -527,15 +569,19 @@ def evaluate_kernel(
                     pl = AXD[ax, AX_POL]
                     pu = AXD[ax, AX_POLU]
                     inv = (n - 1) / (grid[off + n - 1] - grid[off])
+                    ioff = AXD[ax, AX_IOFF]
+                    abit = np.int64(1) << min(ax, 63)
                     for s in range(m):
                         x = VAR[v, s]
                         f = -1.0 if (mir == 1 and x < 0.0) else 1.0
                         x *= f
-                        ii, tt, qq = _loc_guess(x, grid, off, n, pl, pu, inv)
+                        ii, tt, qq = _loc_guess(x, grid, off, n, pl, pu, inv, ioff)
                         AI[ax, s] = ii
                         AT[ax, s] = tt
                         AQ[ax, s] = qq
                         AF[ax, s] = f
+                        if qq != 0:
+                            AQM[s] |= abit
             for li in range(nlk):
                 if LK[li, LK_PHASE] != phase:
                     continue
@@ -569,24 +615,31 @@ def evaluate_kernel(
                 c7 = np.uint64(COFF[7])
                 # pass 1, per state: cell and sign (out-of-range codes in axis order), weights, and
                 # every output interpolated (outputs innermost: contiguous in data)
+                lmask = np.int64(0)
+                for k in range(nax):
+                    lmask |= np.int64(1) << min(LKA[li, k], 63)
                 for s in range(m):
                     bq = doff
                     skip = False
-                    for k in range(nax):
-                        ax = np.uint64(LKA[li, k])
-                        qq = AQ[ax, s]
-                        if qq != 0:
-                            counts[li, k] += 1
-                            if qq == 3:
-                                err[0] = ERR_RANGE
-                                err[1] = c0 + s
-                                err[2] = li
-                                err[3] = k
-                                return
-                            if qq == 2:
-                                skip = True
-                                break
-                        bq += AI[ax, s] * ST_[k]
+                    if (AQM[s] & lmask) == 0:  # every axis of this lookup inside its grid
+                        for k in range(nax):
+                            bq += AI[np.uint64(LKA[li, k]), s] * ST_[k]
+                    else:
+                        for k in range(nax):
+                            ax = np.uint64(LKA[li, k])
+                            qq = AQ[ax, s]
+                            if qq != 0:
+                                counts[li, k] += 1
+                                if qq == 3:
+                                    err[0] = ERR_RANGE
+                                    err[1] = c0 + s
+                                    err[2] = li
+                                    err[3] = k
+                                    return
+                                if qq == 2:
+                                    skip = True
+                                    break
+                            bq += AI[ax, s] * ST_[k]
                     if skip:
                         SG[s] = 0.0
                         for j in range(nout):
@@ -689,11 +742,14 @@ def evaluate_kernel(
                                 CELL[ocl, 5, s] += VO[s, j] * of
         # ---------------------------------------------------------------- sums and frames
         # Mach factor on the declared effects (3.5.7): mach cell += (K - 1) * scaled cell
-        for q in range(mach_src.shape[0]):
+        for t in range(mq.shape[0]):
+            q = mq[t]
+            j = mj[t]
             cc = mach_comp[q]
-            for j in range(6):
-                for s in range(m):
-                    CELL[mach_dst[q], j, s] += (KF[cc, j, s] - 1.0) * CELL[mach_src[q], j, s]
+            sc = mach_src[q]
+            dc = mach_dst[q]
+            for s in range(m):
+                CELL[dc, j, s] += (KF[cc, j, s] - 1.0) * CELL[sc, j, s]
         # totals: per coefficient, the written cells in ascending order (the order of a sum over
         # every cell; the skipped ones are exact zeros)
         for j in range(6):

@@ -350,6 +350,13 @@ class CompiledDatabank:
                     axd.append((int(r.vars[k]), int(k == r.mirror), int(LK[li, K.LK_GOFF + k]),
                                 int(LK[li, K.LK_GLEN + k]), pl, pu, group))
                 LKA[li, k] = axid[akey]
+        # reciprocal cell widths of each distinct axis, stored after the grids (kernel AX_IOFF)
+        all_grids = np.concatenate(grids) if grids else np.zeros(0)
+        for a, row in enumerate(axd):
+            values = all_grids[row[K.AX_GOFF]:row[K.AX_GOFF] + row[K.AX_GLEN]]
+            axd[a] = row + (goff,)
+            grids.append(1.0 / np.diff(values))
+            goff += values.size - 1
         self._AXD = np.array(axd, np.int64).reshape(-1, K.AX_WIDTH)
         self._LKA = LKA
         self._grid = np.concatenate(grids) if grids else np.zeros(1)
@@ -388,7 +395,7 @@ class CompiledDatabank:
             from workbench.databank.codegen import specialised_kernel
 
             # generated for the totals routing; the breakdown runs the generic kernel
-            self._kernel = specialised_kernel(self._LK, self._OI_t, self._OF, self._LKA)
+            self._kernel = specialised_kernel(self._LK, self._OI_t, self._OF, self._LKA, self._AXD, self._grid)
 
     # ------------------------------------------------------------------ helpers
     def _row_defaults(self) -> NDArray[np.float64]:
