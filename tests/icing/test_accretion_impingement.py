@@ -15,8 +15,8 @@ from workbench.icing.accretion.panel import solve_panels
 from workbench.icing.accretion.stagnation import lambda_ratio
 from workbench.icing.accretion.trajectory import DropletParams, drag_factor, impingement, terminal_slip
 from workbench.icing.accretion.trajectory import LB_TABLE_I_CDRE24, LB_TABLE_I_RE
-from workbench.icing.accretion.validation_impingement import (beta0_stagnation_ode, cylinder_case, lb_em_correlation,
-                                                              naca0012_case)
+from workbench.icing.accretion.validation_impingement import (beta0_stagnation_ode, cylinder_case, em_exact_flow,
+                                                              lb_em_correlation, naca0012_case)
 
 
 def test_drag_law_stokes_limit_and_eq22():
@@ -42,6 +42,17 @@ def test_cylinder_beta0_matches_exact_flow_linearisation(phi, K):
     """The trajectory solver's beta0 (panel flow, RK4, panel-averaged dy0/ds) against an independent oracle: the
     droplet equations linearised about the stagnation streamline of the exact potential flow (DOP853)."""
     assert cylinder_case(K, phi)["beta0"] == pytest.approx(beta0_stagnation_ode(K, phi), rel=5e-3)
+
+
+@pytest.mark.parametrize("phi,K,table_em", [(1000, 0.625, 0.127), (1e6, 6.25, 0.215)])
+def test_cylinder_em_matches_exact_flow_where_table_ii_does_not(phi, K, table_em):
+    """Two rows that miss L&B Table II by 6-11 %: the panel solver agrees with the exact-flow integration to 1 %
+    (0.2 % and 0.5 %), and both miss the table by more than 3 % (the table follows L&B's eq. 33 there, not the
+    trajectories)."""
+    exact = em_exact_flow(K, phi)
+    ours = cylinder_case(K, phi)["em"]
+    assert ours == pytest.approx(exact, rel=1e-2)
+    assert abs(exact / table_em - 1) > 0.03
 
 
 def test_terminal_slip_balances_gravity():

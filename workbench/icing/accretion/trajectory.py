@@ -136,29 +136,30 @@ def _segment_hits(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
 
 
 @numba.njit(cache=True, fastmath=True)
-def _drag(re, law):  # pragma: no cover - numba
+def _drag(re, law, tlr, tcd):  # pragma: no cover - numba
     if law == 0:
         return 1.0 + 0.197 * re**0.63 + 2.6e-4 * re**1.38
     if law == 2:
         if re <= 0.01:
             return 1.0
-        return np.interp(np.log(re), _LB_LOG_RE, LB_TABLE_I_CDRE24)
+        return np.interp(np.log(re), tlr, tcd)
     if re < 1000.0:
         return 1.0 + 0.15 * re**0.687
     return 0.44 * re / 24.0
 
 
 @numba.njit(cache=True, fastmath=True)
-def _accel1(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law):  # pragma: no cover - numba
+def _accel1(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, tlr, tcd):  # pragma: no cover - numba
     ua, va, d = vel_point(x, y, bx, by, q, gamma, 1.0, 0.0, far2)
     ru = ua - u
     rv = va - v
-    f = _drag(re_inf * np.sqrt(ru * ru + rv * rv), law) / K
+    f = _drag(re_inf * np.sqrt(ru * ru + rv * rv), law, tlr, tcd) / K
     return f * ru, f * rv - grav, d, f
 
 
 @numba.njit(cache=True, fastmath=True)
-def _rk4_steps(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, step_factor, min_step, max_step):
+def _rk4_steps(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, step_factor, min_step, max_step, tlr,
+               tcd):
     """One RK4 step for every drop (step from the distance to the body); returns new state, distance, dt."""
     m = x.shape[0]
     xn = np.empty(m)
@@ -169,18 +170,18 @@ def _rk4_steps(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, step_fa
     hh = np.empty(m)
     for k in range(m):
         xa, ya, ua, va = x[k], y[k], u[k], v[k]
-        a1u, a1v, d, f = _accel1(xa, ya, ua, va, bx, by, q, gamma, far2, K, re_inf, grav, law)
+        a1u, a1v, d, f = _accel1(xa, ya, ua, va, bx, by, q, gamma, far2, K, re_inf, grav, law, tlr, tcd)
         h = min(max(step_factor * d, min_step), max_step) / max(np.sqrt(ua * ua + va * va), 1e-3)
         h = min(h, 1.5 / f)
         k2x, k2y = ua + 0.5 * h * a1u, va + 0.5 * h * a1v
         a2u, a2v, _, _ = _accel1(xa + 0.5 * h * ua, ya + 0.5 * h * va, k2x, k2y, bx, by, q, gamma, far2, K,
-                                 re_inf, grav, law)
+                                 re_inf, grav, law, tlr, tcd)
         k3x, k3y = ua + 0.5 * h * a2u, va + 0.5 * h * a2v
         a3u, a3v, _, _ = _accel1(xa + 0.5 * h * k2x, ya + 0.5 * h * k2y, k3x, k3y, bx, by, q, gamma, far2, K,
-                                 re_inf, grav, law)
+                                 re_inf, grav, law, tlr, tcd)
         k4x, k4y = ua + h * a3u, va + h * a3v
         a4u, a4v, _, _ = _accel1(xa + h * k3x, ya + h * k3y, k4x, k4y, bx, by, q, gamma, far2, K, re_inf, grav,
-                                 law)
+                                 law, tlr, tcd)
         xn[k] = xa + h / 6.0 * (ua + 2 * k2x + 2 * k3x + k4x)
         yn[k] = ya + h / 6.0 * (va + 2 * k2y + 2 * k3y + k4y)
         un[k] = ua + h / 6.0 * (a1u + 2 * a2u + 2 * a3u + a4u)
@@ -272,7 +273,8 @@ class TrajectorySolver:
             xa, ya, ua, va = x[ia], y[ia], u[ia], v[ia]
             xn, yn, un, vn, d, h = _rk4_steps(xa, ya, ua, va, bx, by, self.sol.q, self.sol.gamma, FAR_FIELD**2,
                                               self.p.K, self.p.re_inf, self.p.gravity, self._law,
-                                              self.step_factor, self.min_step, self.max_step)
+                                              self.step_factor, self.min_step, self.max_step, _LB_LOG_RE,
+                                              LB_TABLE_I_CDRE24)
             closest[ia] = np.minimum(closest[ia], d)
             # exact crossing test for the drops near the body
             step_len = np.hypot(xn - xa, yn - ya)

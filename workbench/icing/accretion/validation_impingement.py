@@ -109,6 +109,48 @@ def beta0_stagnation_ode(K: float, phi: float, drag_law: str = "langmuir_blodget
     return float((1.0 - 1.0 / x0**2) / r.y_events[0][0][2])
 
 
+def em_exact_flow(K: float, phi: float, drag_law: str = "langmuir_blodgett_table", x0: float = -39.443359375,
+                  tol: float = 1e-7) -> float:
+    """Em of a unit-radius cylinder in the *exact* potential flow (w = z + 1/z), an oracle for the panel solver.
+
+    Drops start at (x0, y0) with the trajectory solver's initial state (V_inf, no settling) -- x0 defaults to
+    where ``TrajectorySolver`` releases for the 1200-panel cylinder (0.1 % rule) -- and are integrated with
+    DOP853 (rtol 1e-10) until they cross r = 1 or pass x = 0; the upper limit y0 is bisected to ``tol``; by
+    symmetry Em = y0_limit (release height over the radius, i.e. captured height over the diameter).
+    About 10-20 s per case.
+    """
+    from scipy.integrate import solve_ivp
+
+    re_inf = float(np.sqrt(phi * K))
+
+    def rhs(_t, s):
+        x, y, u, v = s
+        w = 1.0 - 1.0 / complex(x, y) ** 2
+        du, dv = w.real - u, -w.imag - v
+        f = float(drag_factor(np.array([re_inf * np.hypot(du, dv)]), drag_law)[0]) / K
+        return [u, v, f * du, f * dv]
+
+    def surface(_t, s):
+        return s[0] ** 2 + s[1] ** 2 - 1.0
+
+    def passed(_t, s):
+        return s[0]
+
+    surface.terminal = passed.terminal = True
+    surface.direction = -1.0
+
+    def hits(y0: float) -> bool:
+        r = solve_ivp(rhs, [0.0, 1e3], [x0, y0, 1.0, 0.0], events=[surface, passed], rtol=1e-10, atol=1e-12,
+                      method="DOP853")
+        return r.t_events[0].size > 0
+
+    lo, hi = 0.0, 1.0
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if hits(mid) else (lo, mid)
+    return lo
+
+
 def cylinder_case(K: float, phi: float, n_panels: int = 1200, npl: int = 40,
                   drag_law: str = "langmuir_blodgett_table") -> dict[str, float]:
     """Em, beta0 and theta_max (deg) of a unit-radius cylinder for L&B's (K, phi)."""
