@@ -311,6 +311,26 @@ AX_WIDTH = 8
 
 
 @njit(cache=True)
+def _true_pairs(mask, nrows):
+    """(row, column) indices of the True entries of ``mask[:nrows]``, in row-major order."""
+    n = 0
+    for r in range(nrows):
+        for c in range(mask.shape[1]):
+            if mask[r, c]:
+                n += 1
+    rows = np.zeros(n, np.int64)
+    cols = np.zeros(n, np.int64)
+    n = 0
+    for r in range(nrows):
+        for c in range(mask.shape[1]):
+            if mask[r, c]:
+                rows[n] = r
+                cols[n] = c
+                n += 1
+    return rows, cols
+
+
+@njit(cache=True)
 def _used_pairs(OI, mach_src, mach_dst, mach_comp, ncell, ncomp):
     """What the outputs write, so that the kernel touches nothing else.
 
@@ -334,50 +354,16 @@ def _used_pairs(OI, mach_src, mach_dst, mach_comp, ncell, ncomp):
                     used[OI[o, OI_CELL], 5] = True
         elif k == OUT_MACH:
             kf[OI[o, OI_CELL], OI[o, OI_COEF]] = True
-    nm = 0
-    for q in range(mach_dst.shape[0]):
+    nq = mach_dst.shape[0]
+    terms = np.zeros((nq, 6), np.bool_)
+    for q in range(nq):
         for j in range(6):
-            if kf[mach_comp[q], j] and used[mach_src[q], j]:
-                nm += 1
-    mq = np.zeros(nm, np.int64)
-    mj = np.zeros(nm, np.int64)
-    nm = 0
-    for q in range(mach_dst.shape[0]):
-        for j in range(6):
-            if kf[mach_comp[q], j] and used[mach_src[q], j]:
-                mq[nm] = q
-                mj[nm] = j
-                nm += 1
-    for t in range(nm):
+            terms[q, j] = kf[mach_comp[q], j] and used[mach_src[q], j]
+    mq, mj = _true_pairs(terms, nq)
+    for t in range(mq.shape[0]):
         used[mach_dst[mq[t]], mj[t]] = True
-    n = 0
-    for cl in range(ncell - 1):
-        for j in range(6):
-            if used[cl, j]:
-                n += 1
-    pc = np.zeros(n, np.int64)
-    pj = np.zeros(n, np.int64)
-    n = 0
-    for cl in range(ncell - 1):
-        for j in range(6):
-            if used[cl, j]:
-                pc[n] = cl
-                pj[n] = j
-                n += 1
-    nk = 0
-    for cc in range(ncomp):
-        for j in range(6):
-            if kf[cc, j]:
-                nk += 1
-    kc = np.zeros(nk, np.int64)
-    kj = np.zeros(nk, np.int64)
-    nk = 0
-    for cc in range(ncomp):
-        for j in range(6):
-            if kf[cc, j]:
-                kc[nk] = cc
-                kj[nk] = j
-                nk += 1
+    pc, pj = _true_pairs(used, ncell - 1)
+    kc, kj = _true_pairs(kf, ncomp)
     return pc, pj, mq, mj, kc, kj
 
 
