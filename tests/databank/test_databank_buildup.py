@@ -382,8 +382,11 @@ def test_specialised_kernel_matches_generic(tmp_path, monkeypatch):
     gen = db.compile(g, specialise=True)
     ref = db.compile(g)
     kw = dict(alpha_deg=np.linspace(-8, 24, 17), beta_deg=np.linspace(-12, 12, 17), rudder_deg=np.linspace(-25, 25, 17),
-              mach=0.3, altitude_m=ALT, r_rad_s=0.1)
+              mach=0.3, altitude_m=ALT, r_rad_s=0.1, p_rad_s=np.linspace(-0.3, 0.3, 17), q_rad_s=0.05,
+              alpha_dot_deg_s=np.linspace(-5, 5, 17), beta_dot_deg_s=2.0)
     a, b = ref.evaluate(**kw), gen.evaluate(breakdown=False, **kw)   # totals: the generated kernel
+    np.testing.assert_allclose(b.local_angles.values, a.local_angles.values, atol=1e-13)
+    assert np.ptp(a.local_angles.values[:, :, 0], axis=0).max() > 1.0   # stations see different angles
     np.testing.assert_allclose(b.wind.values, a.wind.values, atol=1e-14)
     np.testing.assert_allclose(b.body.values, a.body.values, atol=1e-14)
     assert a.extrapolation.equals(b.extrapolation) and len(a.extrapolation) > 0

@@ -2,10 +2,11 @@
 
 The generic kernel (:mod:`kernel`) reads every table descriptor (grid offsets, strides, output
 routing) from arrays at run time. Here the same evaluation is generated as Python source with those
-descriptors as literals -- one unrolled block per fused lookup and per output -- and compiled by
-numba, so that LLVM folds offsets and strides into the instructions. The formulas are unchanged
-(same local angles, interpolation, routing, frames); tests check the generated kernel against the
-generic one to 1e-13.
+descriptors as literals -- the local-angle stations, the axis searches, and one unrolled block per
+fused lookup and per output, six lookups per function with the totals routing's sums in registers --
+and compiled by numba, so that LLVM folds offsets and strides into the instructions. It serves the
+totals (no breakdown: that runs the generic kernel). The formulas are unchanged (same local angles,
+interpolation, routing, frames); tests check the generated kernel against the generic one to 1e-13.
 
 The source goes to ``$WORKBENCH_CACHE/databank_kernels/k_<hash>.py`` (default
 ``~/.cache/workbench``) so that numba's on-disk cache makes the compilation a one-time cost per
@@ -178,8 +179,44 @@ def _axis_function(phase: int, AXD: np.ndarray, grid: np.ndarray) -> str:
     return "\n".join(lines) + "\n"
 
 
+_LOCAL_ANGLES_LOOP = """            for cc in range(ncomp):
+                kd = ckind[cc]
+                x = cpos[cc, 0]
+                al = alpha + da_g
+                be = beta + db_g
+                if kd == KIND_NAC:
+                    al += rate_alpha_j(pr, qr, adot, x, cpos[cc, 1], V, clag[cc])
+                    be += rate_beta_j(pr, rr, bdot, x, cpos[cc, 2], V, clag[cc])
+                elif kd == KIND_HT:
+                    al += rate_alpha_j(pr, qr, adot, x, cpos[cc, 1], V, clag[cc])
+                elif kd == KIND_VT:
+                    be += rate_beta_j(pr, rr, bdot, x, cpos[cc, 2], V, clag[cc])
+                VAR[cavar[cc], s] = al * r2d
+                VAR[cbvar[cc], s] = be * r2d
+"""
+
+
+def _local_angles(ckind: np.ndarray, cavar: np.ndarray, cbvar: np.ndarray, cpos: np.ndarray,
+                  clag: np.ndarray) -> str:
+    """The kernel's local-angle loop (eqs 3.20-3.38) unrolled per station with its kind, position and lag
+    gain as literals (same operations in the same order)."""
+    ind = "            "
+    L = []
+    for cc in range(ckind.shape[0]):
+        kd = int(ckind[cc])
+        x, y, z = (float(v) for v in cpos[cc])
+        lag = float(clag[cc])
+        al, be = "(alpha + da_g)", "(beta + db_g)"
+        if kd in (K.KIND_NAC, K.KIND_HT):
+            al = f"({al} + rate_alpha_j(pr, qr, adot, {x!r}, {y!r}, V, {lag!r}))"
+        if kd in (K.KIND_NAC, K.KIND_VT):
+            be = f"({be} + rate_beta_j(pr, rr, bdot, {x!r}, {z!r}, V, {lag!r}))"
+        L += [f"{ind}VAR[{int(cavar[cc])}, s] = {al} * r2d", f"{ind}VAR[{int(cbvar[cc])}, s] = {be} * r2d"]
+    return "\n".join(L) + "\n"
+
+
 def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, AXD: np.ndarray,
-                    grid: np.ndarray) -> str:
+                    grid: np.ndarray, stations: tuple[np.ndarray, ...]) -> str:
     """Module source of ``evaluate_kernel`` specialised to these descriptor arrays.
 
     The axis searches of each phase group become one function ``_ax<phase>`` with literals; the
@@ -189,6 +226,9 @@ def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndar
     selected. The kernel calls them in phase order.
     """
     src = inspect.getsource(K.evaluate_kernel.py_func)
+    if src.count(_LOCAL_ANGLES_LOOP) != 1:
+        raise RuntimeError("codegen: the kernel's local-angle loop changed; update _LOCAL_ANGLES_LOOP")
+    src = src.replace(_LOCAL_ANGLES_LOOP, _local_angles(*stations))
     a0 = src.index("                for ax in range(nax_u):\n                    if AXD[ax, AX_GROUP] != phase:")
     a1 = src.index("            for li in range(nlk):\n                if LK[li, LK_PHASE] != phase:")
     src = (src[:a0] + "                if phase == 0:\n                    _ax0(VAR, AI, AT, AQ, AF, AQM, grid, m)\n"
@@ -240,9 +280,10 @@ def _cache_dir() -> Path:
 
 
 def specialised_kernel(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, AXD: np.ndarray,
-                       grid: np.ndarray) -> Callable:
-    """The generated kernel (same signature as :func:`kernel.evaluate_kernel`), cached on disk."""
-    src = generate_source(LK, OI, OF, LKA, AXD, grid)
+                       grid: np.ndarray, stations: tuple[np.ndarray, ...]) -> Callable:
+    """The generated kernel (same signature as :func:`kernel.evaluate_kernel`), cached on disk.
+    ``stations`` = (kind, alpha variable, beta variable, position, lag gain) of the local-angle stations."""
+    src = generate_source(LK, OI, OF, LKA, AXD, grid, stations)
     kernel_src = inspect.getsource(K)
     key = hashlib.sha256((src + kernel_src).encode()).hexdigest()[:20]
     mod_name = f"workbench_databank_k_{key}"

@@ -395,7 +395,8 @@ class CompiledDatabank:
             from workbench.databank.codegen import specialised_kernel
 
             # generated for the totals routing; the breakdown runs the generic kernel
-            self._kernel = specialised_kernel(self._LK, self._OI_t, self._OF, self._LKA, self._AXD, self._grid)
+            self._kernel = specialised_kernel(self._LK, self._OI_t, self._OF, self._LKA, self._AXD, self._grid,
+                                              (self._ckind, self._avar, self._bvar, self._cpos, self._clag))
 
     # ------------------------------------------------------------------ helpers
     def _row_defaults(self) -> NDArray[np.float64]:
