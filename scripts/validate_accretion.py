@@ -319,6 +319,17 @@ def irt_section(ref: Path, out: Path, jobs: int, quick: bool) -> tuple[str, dict
         f"limits {v.get('median_icing_limit_error_pct_chord', float('nan')):.2f} % c" for af, v in by_af.items()), "",
         "23014MOD and 4415MOD tracings are flagged as misaligned with their geometry in the reference notes "
         "(tapered model / separate chord file), so they are reported separately.", "",
+        "Not met: the ~11 % goal. Diagnosis so far (nothing changed in the accretion model for it): the step-1 "
+        "physics agrees with LEWICE 3.2 on its case 1 (= IRT run 072501): beta_max +0.9 %, and the HTC against "
+        "its htc.dat is within ~5-10 % in the laminar region with the same transition points, ~14 % high at the "
+        "turbulent peak behind the upper transition and with a one-CV spike at the stagnation CV. The first "
+        "step's ice is ~10 % thicker at its peak (runback freezing just behind the upper transition), and the "
+        "difference then grows step by step (growth history in section 5: increments 0.0021 -> 0.0039 c per step "
+        "against LEWICE's 0.0019 -> 0.0026): the peak feeds back through beta_max (0.69 -> 0.79, LEWICE 0.69 -> "
+        "0.73) and the HTC. The GLC305 runs "
+        "classed rime have the same signature: rime at the stagnation CV but glaze CVs inside the catch whose "
+        "runback piles up in a few CVs (run 080105: 1.6-2.1 times the per-step t_max in one CV), hence the "
+        "over-predicted maximum thickness with an under-predicted area.", "",
         "![irt](irt_scatter.png)", ""]
     return "\n".join(md), {"all": summ, "aligned": summ_rel, "by_airfoil": by_af, "n_failed": int(len(failed))}
 
@@ -372,8 +383,24 @@ def lewice_examples_section(ref: Path, out: Path) -> tuple[str, dict]:
     md += ["", "Case 1 (GLC305, IRT run 072501 conditions, 6 steps), chord units:", "",
            "| shape | max thickness | upper limit | lower limit | area (int t ds) |", "|---|---|---|---|---|"]
     md += [f"| {k} | {v.max_thickness:.4f} | {v.upper_limit:.4f} | {v.lower_limit:.4f} | {v.area:.2e} |" for k, v in m.items()]
+    # growth history: max thickness after each step, ours vs the LEWICE 3.2 blocks of ice1.dat (same 6 steps)
+    ours_t = []
+    for k in range(len(res.steps)):
+        xs, ys = (res.steps[k + 1].x, res.steps[k + 1].y) if k + 1 < len(res.steps) else (res.final_x, res.final_y)
+        ours_t.append(geo.shape_metrics(res.clean_x, res.clean_y, xs, ys, 5e-4).max_thickness)
+    lew_t = [geo.shape_metrics(res.clean_x, res.clean_y, b[:, 0], b[:, 1], 5e-4).max_thickness for b in ice.blocks[1:]]
+    bm6 = lew[(lew.case == 1) & (lew.quantity == "beta_max_step6")].lewice_value
+    md += ["", "Case 1 growth history (max thickness / c after each step; beta_max of the step):", "",
+           "| step | " + " | ".join(str(k + 1) for k in range(len(ours_t))) + " |",
+           "|---|" + "---|" * len(ours_t),
+           "| workbench | " + " | ".join(f"{t:.4f}" for t in ours_t) + " |",
+           "| LEWICE 3.2 | " + " | ".join(f"{t:.4f}" for t in lew_t) + " |",
+           "| workbench beta_max | " + " | ".join(f"{st.beta.max():.3f}" for st in res.steps) + " |", "",
+           f"LEWICE 3.2 beta_max: {rows[0]['beta_max_lewice32']:.3f} at step 1, "
+           f"{float(str(bm6.iloc[0]).split()[0]) if len(bm6) else float('nan'):.3f} at step 6.", ""]
     md += ["", "![case1](case1_shapes.png)", ""]
-    return "\n".join(md), {"beta_max": rows, "case1": {k: v.__dict__ for k, v in m.items()}}
+    return "\n".join(md), {"beta_max": rows, "case1": {k: v.__dict__ for k, v in m.items()},
+                           "case1_history": {"workbench": ours_t, "lewice32": lew_t}}
 
 
 def main() -> None:
