@@ -156,7 +156,7 @@ GROUP = 6
 def _axis_function(phase: int, AXD: np.ndarray, grid: np.ndarray) -> str:
     """Source of ``_ax<phase>``: the searches of the distinct axes of a phase group, one straight-line
     block per axis with its grid offset, length, policies and uniform-guess factor as literals."""
-    lines = ["@njit(cache=True, fastmath=FASTMATH)",
+    lines = ["@njit(cache=True, fastmath=FASTMATH, error_model='numpy')",
              f"def _ax{phase}(VAR, AI, AT, AQ, AF, AQM, grid, m):",
              "    for s in range(m):"]
     n_axes = 0
@@ -255,7 +255,7 @@ def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndar
                 body += _lookup_block(li, LK, OI, OF, LKA, "        ", acc)
             head = ["        qm = AQM[s]"] + [f"        a{c} = 0.0" for c in sorted(acc)]
             tail = [f"        CELL[0, {c}, s] += a{c}" for c in sorted(acc)]
-            funcs.append("@njit(cache=True, fastmath=FASTMATH)\n"
+            funcs.append("@njit(cache=True, fastmath=FASTMATH, error_model='numpy')\n"
                          f"def _g{g}(VAR, CELL, KF, GA, AI, AT, AQ, AF, AQM, data, counts, err, m, c0):\n"
                          "    for s in range(m):\n" + "\n".join(head + body + tail) + "\n")
             ic = int(LK[grp[0], K.LK_ICING])

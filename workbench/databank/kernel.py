@@ -73,6 +73,8 @@ ERR_NONE, ERR_RANGE, ERR_ALT, ERR_SPEED, ERR_WIND, ERR_INPUT = 0, 1, 2, 3, 4, 5
 
 # Floating-point contraction only (a * b + c as one fused multiply-add, one rounding instead of two):
 # no reassociation, so results stay deterministic; ~7 % faster batch evaluation (benchmarks/).
+# The kernels also use numba's error_model="numpy" (no zero-division test per division, ~2 %): every
+# divisor is checked before (TAS > 0 per state, span/chord/grid spacings by the model validation).
 FASTMATH = {"contract"}
 
 _ISA_T0 = _isa.T0
@@ -87,17 +89,17 @@ _ISA_GAMMA = _isa.GAMMA
 _ISA_HMIN = _isa.H_MIN
 _ISA_HMAX = _isa.H_MAX
 
-wind_to_body_j = njit(cache=True, fastmath=FASTMATH)(_frames.wind_to_body_sc)
-wind_to_stability_j = njit(cache=True, fastmath=FASTMATH)(_frames.wind_to_stability_sc)
-body_to_wind_j = njit(cache=True, fastmath=FASTMATH)(_frames.body_to_wind_sc)
-transfer_j = njit(cache=True, fastmath=FASTMATH)(_frames.transfer_moments)
-gust_j = njit(cache=True, fastmath=FASTMATH)(_la.gust_angles)
-rate_alpha_j = njit(cache=True, fastmath=FASTMATH)(_la.rate_alpha_increment)
-rate_beta_j = njit(cache=True, fastmath=FASTMATH)(_la.rate_beta_increment)
-height_j = njit(cache=True, fastmath=FASTMATH)(_la.height_above_ground_sc)
+wind_to_body_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_frames.wind_to_body_sc)
+wind_to_stability_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_frames.wind_to_stability_sc)
+body_to_wind_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_frames.body_to_wind_sc)
+transfer_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_frames.transfer_moments)
+gust_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_la.gust_angles)
+rate_alpha_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_la.rate_alpha_increment)
+rate_beta_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_la.rate_beta_increment)
+height_j = njit(cache=True, fastmath=FASTMATH, error_model="numpy")(_la.height_above_ground_sc)
 
 
-@njit(cache=True, inline="always", fastmath=FASTMATH)
+@njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
 def _interp(pt, LK, li, grid, data, vals, idx, tt, counts):
     """Multilinear interpolation of the outputs of lookup ``li`` at the point ``pt`` (thesis 5.1).
 
@@ -207,7 +209,7 @@ def _interp(pt, LK, li, grid, data, vals, idx, tt, counts):
     return flipped
 
 
-@njit(cache=True, inline="always", fastmath=FASTMATH)
+@njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
 def _loc(x, grid, off, n, pl, pu):
     """Cell index ``i`` and fraction ``t`` of ``x`` on one axis, and a code: 0 inside, 1 outside
     (extrapolated by the policy), 2 outside under the ``zero`` policy, 3 error policy or NaN.
@@ -237,7 +239,7 @@ def _loc(x, grid, off, n, pl, pu):
     return i, (x - grid[off + i]) / (grid[off + i + 1] - grid[off + i]), 1
 
 
-@njit(cache=True, inline="always", fastmath=FASTMATH)
+@njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
 def _loc_guess(x, grid, off, n, pl, pu, inv, ioff):
     """:func:`_loc` with the cell found from a guess: the uniform-grid index ``(x - g0) * inv``
     (``inv`` = (n - 1) / (g_last - g0)) walked to the cell with grid[i] <= x < grid[i+1] (i <= n-2).
@@ -259,7 +261,7 @@ def _loc_guess(x, grid, off, n, pl, pu, inv, ioff):
     return _loc(x, grid, off, n, pl, pu)
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def lookup_points(pts, grid, goff, glen, pol, polu, mirror, data, nout, odd, out, counts):
     """Interpolate one table at many points (the :meth:`Table.lookup` path).
 
@@ -367,7 +369,7 @@ def _used_pairs(OI, mach_src, mach_dst, mach_comp, ncell, ncomp):
     return pc, pj, mq, mj, kc, kj
 
 
-@njit(cache=True, fastmath=FASTMATH)
+@njit(cache=True, fastmath=FASTMATH, error_model="numpy")
 def evaluate_kernel(
     S, geo, ckind, cavar, cbvar, cpos, clag, n_var, n_prop,
     LK, grid, data, OI, OF, AXD, LKA, mach_src, mach_dst, mach_comp, icing_sel,
