@@ -2,14 +2,22 @@
 
 Source
 ------
-Heinrich et al., Aircraft Icing Handbook DOT/FAA/CT-88/8-1 (1991) §2, eqs. 2-34..2-47 (via THEORY.md §5 and
-§10): stagnation HTC of a cylinder Nu_D = 1.14 Pr^0.4 Re_D^0.5 (Kreith), air properties at the film temperature
-(T + T_m)/2, sea-level static pressure, recovery factor r = Pr^0.5 (laminar), impinging water
-m = beta0 LWC V with beta0 from Anderson CR-2004-212875 eq. 3.13 in terms of the Langmuir-Blodgett modified
-inertia parameter K0 (eq. 3.8, lambda/lambda_s from eq. 3.12), radius-based K.
-The balance itself is the same per-CV Messinger solver the accretion code uses (``thermo._solve_cv``).
-Validity: AIH Tables 2-5..2-8 range (V 70-110 m/s, MVD 20-80 um, LWC 0.1-5 g/m^3, T -26..-2 C); laminar
-stagnation line only.
+Heinrich et al., Aircraft Icing Handbook DOT/FAA/CT-88/8-1 (1991, 1993 update) §2, eqs. 2-34..2-51, as transcribed
+in IA:content/basics/intermediate_merged_handbook.md (THEORY.md §5, §10). ``model="aih"`` (default) is that model
+as printed: stagnation HTC of a cylinder Nu_D = 1.14 Pr^0.4 Re_D^0.5 (Kreith, the handbook's ref. 2-45), air
+properties at the film temperature (T + T_f)/2, sea-level static pressure, every term evaluated at
+T_surf = T_f (eq. 2-51 procedure; T_surf iterated only if n leaves [0, 1]):
+Q_freeze = n m L_f (2-37), Q_aero = h r V^2/(2 c_p) (2-38) with r = 1 because the edge of a stagnation line is at
+the total temperature (AIAA 2002 eq. 17 at M_e = 0), Q_KE = m V^2/2 (2-39), Q_conv = h (T_surf - T_inf) (2-42),
+Q_warm = m c_w (T_surf - T_inf) (2-43), m_evap = (h/c_p)(Pr/Sc)^0.667 (B1/B2) (2-44..2-47) with the boundary-layer
+edge state (p0, T0) and the free stream saturated over ice, m = beta0 LWC V; beta0 from the handbook's Fig. 2-43
+(caller-supplied curve) at the L&B modified inertia parameter K0 with the cylinder radius (Table 2-3, eqs. 2-6,
+2-8, lambda/lambda_s from eq. 2-10), or Anderson CR-2004-212875 eq. 3.13 (``beta0_convention``).
+``model="messinger"`` runs the accretion solver's own per-CV kernel (``thermo._solve_cv``: r = Pr^1/2,
+Chilton-Colburn evaporation of AIAA 2002 eq. 27, ambient saturated over water) for comparison.
+Validity: AIH Tables 2-5..2-8 range (V 70-130 m/s, MVD 20-80 um, LWC 0.1-5 g/m^3, T -26..-2 C); laminar
+stagnation line only; the -26 C rows of the tables imply a ~6 % larger (c_w dT - V^2/2)/L_f than the constant
+properties used here (report section 3).
 """
 
 from __future__ import annotations
