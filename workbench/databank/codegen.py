@@ -49,14 +49,15 @@ def _axis_bit(ax: int) -> int:
 
 
 def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndarray, ind: str,
-                  acc: set[int]) -> list[str]:
+                  acc: set[tuple[int, int]]) -> list[str]:
     """Source lines of one fused lookup for state ``s`` (inside ``for s in range(m):``).
 
     The cell index, fraction, out-of-range code and mirror sign of each axis come from the shared
     axis arrays ``AI``/``AT``/``AQ``/``AF`` the kernel fills once per state (kernel ``AXD``/``LKA``).
-    Outputs routed to the accumulator cell 0 (totals routing) are added to the local ``a0``..``a5``
-    (``acc`` collects the coefficients used); the others go to ``CELL``/``KF``/``GA`` as in the
-    generic kernel. A zero-policy axis skips the rest of the lookup (flag ``ok``).
+    Outputs routed to a cell are summed in locals ``a<cell>_<coefficient>`` (``acc`` collects the pairs
+    used; the group function adds them to ``CELL`` once per state); Mach factors and ground-effect
+    angles go to ``KF``/``GA`` as in the generic kernel. A zero-policy axis skips the rest of the
+    lookup (flag ``ok``).
     """
     nax = int(LK[li, K.LK_NAX])
     nout = int(LK[li, K.LK_NOUT])
@@ -125,11 +126,8 @@ def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: 
             L.append(f"{ind2}v *= VAR[{mult}, s]")
 
         def add(cf: int, term: str = "v") -> None:
-            if cell == 0:
-                acc.add(cf)
-                L.append(f"{ind2}a{cf} += {term}")
-            else:
-                L.append(f"{ind2}CELL[{cell}, {cf}, s] += {term}")
+            acc.add((cell, cf))
+            L.append(f"{ind2}a{cell}_{cf} += {term}")
 
         if kind == K.OUT_ADD:
             add(coef)
@@ -149,13 +147,20 @@ def _lookup_block(li: int, LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: 
 
 
 #: fused lookups per generated function (one loop over the states of a chunk each): larger groups
-#: keep more sums in registers, smaller ones compile faster
+#: keep more sums in locals, smaller ones compile faster
 GROUP = 6
+
+
+#: a grid is treated as uniform when no point is further than this fraction of its span from the
+#: equally spaced one: the fraction t = u - floor(u) of u = (x - g0) (n - 1) / span then differs from
+#: the exact one by at most ~1e-12 of a cell, far below table accuracy (tests check 1e-13 absolute)
+UNIFORM_TOL = 1e-14
 
 
 def _axis_function(phase: int, AXD: np.ndarray, grid: np.ndarray) -> str:
     """Source of ``_ax<phase>``: the searches of the distinct axes of a phase group, one straight-line
-    block per axis with its grid offset, length, policies and uniform-guess factor as literals."""
+    block per axis with its grid offset, length, policies and uniform-guess factor as literals; on a
+    uniform grid the cell and fraction come from the scaled coordinate alone."""
     lines = ["@njit(cache=True, fastmath=FASTMATH, error_model='numpy')",
              f"def _ax{phase}(VAR, AI, AT, AQ, AF, AQM, grid, m):",
              "    for s in range(m):"]
@@ -171,7 +176,19 @@ def _axis_function(phase: int, AXD: np.ndarray, grid: np.ndarray) -> str:
         lines.append(f"        x = VAR[{v}, s]")
         if mir == 1:
             lines += ["        f = -1.0 if x < 0.0 else 1.0", "        x *= f", f"        AF[{ax}, s] = f"]
-        lines += [f"        ii, tt, qq = _loc_guess(x, grid, {off}, {n}, {pl}, {pu}, {float(inv)!r}, {ioff})",
+        g = grid[off:off + n]
+        if np.max(np.abs(g - (g[0] + (g[-1] - g[0]) * np.arange(n) / (n - 1)))) <= UNIFORM_TOL * (g[-1] - g[0]):
+            # uniform grid: cell and fraction from the scaled coordinate, no grid loads
+            lines += [f"        if x >= {float(g[0])!r} and x <= {float(g[-1])!r}:",
+                      f"            u = (x - {float(g[0])!r}) * {float(inv)!r}",
+                      f"            ii = min(int(u), {n - 2})",
+                      "            tt = u - ii",
+                      "            qq = 0",
+                      "        else:",
+                      f"            ii, tt, qq = _loc(x, grid, {off}, {n}, {pl}, {pu})"]
+        else:
+            lines.append(f"        ii, tt, qq = _loc_guess(x, grid, {off}, {n}, {pl}, {pu}, {float(inv)!r}, {ioff})")
+        lines += [
                   f"        AI[{ax}, s] = ii", f"        AT[{ax}, s] = tt", f"        AQ[{ax}, s] = qq",
                   "        if qq != 0:", f"            AQM[s] |= np.int64({_axis_bit(ax)})"]
     if n_axes == 0:
@@ -249,12 +266,12 @@ def generate_source(LK: np.ndarray, OI: np.ndarray, OF: np.ndarray, LKA: np.ndar
                 groups[-1].append(li)
         for grp in groups:
             g = len(funcs)
-            acc: set[int] = set()
+            acc: set[tuple[int, int]] = set()
             body: list[str] = []
             for li in grp:
                 body += _lookup_block(li, LK, OI, OF, LKA, "        ", acc)
-            head = ["        qm = AQM[s]"] + [f"        a{c} = 0.0" for c in sorted(acc)]
-            tail = [f"        CELL[0, {c}, s] += a{c}" for c in sorted(acc)]
+            head = ["        qm = AQM[s]"] + [f"        a{c}_{j} = 0.0" for c, j in sorted(acc)]
+            tail = [f"        CELL[{c}, {j}, s] += a{c}_{j}" for c, j in sorted(acc)]
             funcs.append("@njit(cache=True, fastmath=FASTMATH, error_model='numpy')\n"
                          f"def _g{g}(VAR, CELL, KF, GA, AI, AT, AQ, AF, AQM, data, counts, err, m, c0):\n"
                          "    for s in range(m):\n" + "\n".join(head + body + tail) + "\n")

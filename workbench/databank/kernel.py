@@ -304,7 +304,7 @@ def lookup_points(pts, grid, goff, glen, pol, polu, mirror, data, nout, odd, out
     return status
 
 
-CHUNK = 256
+CHUNK = 64  # states per chunk: keeps the per-axis cell/fraction arrays of a chunk in L1 (64: fastest of 32-256)
 
 # ---- shared axis locations (one per distinct variable x grid x policy x mirror x phase group) ----
 AX_VAR, AX_MIRROR, AX_GOFF, AX_GLEN, AX_POL, AX_POLU, AX_GROUP = 0, 1, 2, 3, 4, 5, 6
