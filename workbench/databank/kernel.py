@@ -391,7 +391,9 @@ def evaluate_kernel(
     States are processed in chunks of ``CHUNK``: one search per distinct axis over all states of the
     chunk; then per lookup, for each state its weights and every output (outputs innermost,
     contiguous in the data), and per output the mirror sign and routing over the chunk (the
-    routing is loop-invariant there). Results are bitwise those of the per-lookup-search kernel.
+    routing is loop-invariant there). A per-state bit mask ``AQM`` of out-of-range axes lets
+    in-range lookups skip the per-axis checks. The caller chooses the routing: the full one
+    (breakdown by component x effect) or the totals one (model ``_totals_routing``).
     Indices computed from table data (cell offsets, axis ids) are cast to ``np.uint64`` before
     indexing: numba then skips its negative-index wraparound test (~20 % of the kernel's time).
     """

@@ -152,8 +152,10 @@ class Databank:
         """Flatten the build-up for ``geometry`` (one mass case) into kernel arrays.
 
         ``specialise=True`` generates and compiles a kernel specialised to this databank's layout
-        (:mod:`workbench.databank.codegen`): ~1.3x the generic kernel's batch throughput, at a
-        one-time compile cost (~1 min for a full airplane) cached on disk per layout.
+        (:mod:`workbench.databank.codegen`) for the totals (breakdowns run the generic kernel):
+        ~1.7x the generic kernel's batch throughput (1.19 vs 0.68 M states/s in
+        ``benchmarks/bench_databank.py``), at a one-time compile cost (40-100 s for a full airplane)
+        cached on disk per layout.
         """
         return CompiledDatabank(self, geometry, specialise=specialise)
 
