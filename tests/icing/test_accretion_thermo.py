@@ -91,21 +91,38 @@ def aih_fig2_43(reference_dir):
 
 def test_aih_20cm_cylinder_tables(aih, aih_fig2_43):
     """AIH Tables 2-5..2-8: freezing fraction and the six energy shares (standard computational model as printed,
-    beta0 from the handbook's Fig. 2-43). Before the model was made the handbook's own (r = Pr^1/2, Chilton-Colburn
-    evaporation, beta0 at 2 K0) the figures were median |dn| 0.036, max 0.103, 58 % of rows within 0.05."""
-    dn, dpct = [], []
+    beta0 from the handbook's Fig. 2-43, c_w of supercooled water at the static temperature). Before: with a
+    constant c_w = 4218 median |dn| 0.023, max 0.059, 83 % within 0.05; with r = Pr^1/2, Chilton-Colburn
+    evaporation and beta0 at 2 K0 as well: 0.036, 0.103, 58 %."""
+    dn, rel, dpct = [], [], []
     for _, r in aih.iterrows():
         b = cylinder_stagnation(r.V_mps, r.T_C + 273.15, r.LWC_gm3, r.MVD_um, model="aih", beta0_convention="curve",
                                 beta0_curve=aih_fig2_43)
         dn.append(b.freezing_fraction - r.freezing_fraction_n)
+        rel.append(dn[-1] / r.freezing_fraction_n)
         pct = np.array(list(b.percentages().values()))
         dpct.append(pct - r.iloc[6:].to_numpy(float))
-    dn = np.abs(np.array(dn))
+    dn, rel = np.abs(np.array(dn)), np.abs(np.array(rel))
     dpct = np.abs(np.array(dpct))
-    assert np.median(dn) < 0.03
-    assert np.max(dn) < 0.07              # the -26 C rows: see the report (table intercept of n vs 1/LWC)
-    assert np.mean(dn <= 0.05) >= 0.80
+    assert np.median(dn) < 0.02
+    assert np.max(dn) < 0.045
+    assert np.median(rel) < 0.04
+    # within 5 % of n, allowing for the table's two printed digits (n = 0.08 alone carries +-6 % of rounding)
+    assert np.all(dn <= 0.05 * aih.freezing_fraction_n.to_numpy() + 0.005)
+    assert np.mean(rel <= 0.05) >= 0.95
     assert np.all(np.median(dpct, axis=0) < 1.5)  # every energy share within 1.5 points in the median
+
+
+def test_table_shares_imply_supercooled_water_cp(aih):
+    """Q_warm/Q_freeze = c_w dT/(n L_f) is fixed by the table's shares alone (h and beta0 cancel): at -26 C the
+    implied c_w matches Pruppacher & Klett's supercooled water at T_inf, not the 0 C value."""
+    from workbench.icing.accretion import properties as pr
+    g = aih[aih.T_C == -26]
+    implied = np.median(g.freezing_fraction_n * g.pct_sink_droplet_warming / g.pct_src_droplet_freezing
+                        * pr.L_FUSION / 26.0)
+    assert implied == pytest.approx(float(pr.cp_water_supercooled(273.15 - 26.0)), rel=0.02)
+    assert abs(implied / pr.CP_WATER - 1.0) > 0.03
+    assert float(pr.cp_water_supercooled(273.15)) == pytest.approx(4218.0, abs=1.0)
 
 
 def test_aih_stagnation_recovery_is_total_temperature():

@@ -11,6 +11,12 @@ Sources
 * Constants: c_p air 1006 J/(kg K), R_air 287.05, c_w 4218 (supercooled water at 0 C), c_i 2050,
   L_f 3.34e5, L_v 2.50e6, L_s = L_f + L_v (J/kg); T_m = 273.15 K; rho_ice = 917 kg/m^3
   (LEWICE, CR-1999-208690).
+* Specific heat of (supercooled) liquid water vs temperature, for the AIH stagnation model only
+  (``cp_water_supercooled``): Pruppacher & Klett, Microphysics of Clouds and Precipitation (2nd ed. 1997)
+  §3.3, c_w = 0.9979 + 3.1e-6 (T_C - 35)^2 + 3.8e-9 (T_C - 35)^4 cal/(g K), a fit to Angell et al. (1982);
+  valid -37..35 C. It gives 4218 J/(kg K) at 0 C and 4447 at -26 C (the IAPWS G12-15 supercooled-water
+  formulation gives 4218 and 4589). The accretion kernel keeps c_w constant, as LEWICE does (THEORY.md §5:
+  "properties are constant except air density").
 """
 
 from __future__ import annotations
@@ -30,6 +36,12 @@ T_MELT = 273.15
 RHO_ICE = 917.0
 RHO_WATER = 1000.0
 MW_RATIO = 0.622  # M_water / M_air
+
+
+def cp_water_supercooled(t: ArrayLike) -> NDArray[np.float64]:
+    """Specific heat of liquid (supercooled) water, J/(kg K), Pruppacher & Klett (1997) §3.3; -37..35 C."""
+    tc = np.asarray(t, dtype=float) - 273.15
+    return (0.9979 + 3.1e-6 * (tc - 35.0) ** 2 + 3.8e-9 * (tc - 35.0) ** 4) * 4186.8
 
 
 def k_air(t: ArrayLike) -> NDArray[np.float64]:

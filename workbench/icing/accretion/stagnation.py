@@ -9,15 +9,15 @@ properties at the film temperature (T + T_f)/2, sea-level static pressure, every
 T_surf = T_f (eq. 2-51 procedure; T_surf iterated only if n leaves [0, 1]):
 Q_freeze = n m L_f (2-37), Q_aero = h r V^2/(2 c_p) (2-38) with r = 1 because the edge of a stagnation line is at
 the total temperature (AIAA 2002 eq. 17 at M_e = 0), Q_KE = m V^2/2 (2-39), Q_conv = h (T_surf - T_inf) (2-42),
-Q_warm = m c_w (T_surf - T_inf) (2-43), m_evap = (h/c_p)(Pr/Sc)^0.667 (B1/B2) (2-44..2-47) with the boundary-layer
+Q_warm = m c_w (T_surf - T_inf) (2-43) with c_w of supercooled water at T_inf (Pruppacher & Klett; the
+tables imply it, ``water_cp``), m_evap = (h/c_p)(Pr/Sc)^0.667 (B1/B2) (2-44..2-47) with the boundary-layer
 edge state (p0, T0) and the free stream saturated over ice, m = beta0 LWC V; beta0 from the handbook's Fig. 2-43
 (caller-supplied curve) at the L&B modified inertia parameter K0 with the cylinder radius (Table 2-3, eqs. 2-6,
 2-8, lambda/lambda_s from eq. 2-10), or Anderson CR-2004-212875 eq. 3.13 (``beta0_convention``).
 ``model="messinger"`` runs the accretion solver's own per-CV kernel (``thermo._solve_cv``: r = Pr^1/2,
 Chilton-Colburn evaporation of AIAA 2002 eq. 27, ambient saturated over water) for comparison.
 Validity: AIH Tables 2-5..2-8 range (V 70-130 m/s, MVD 20-80 um, LWC 0.1-5 g/m^3, T -26..-2 C); laminar
-stagnation line only; the -26 C rows of the tables imply a ~6 % larger (c_w dT - V^2/2)/L_f than the constant
-properties used here (report section 3).
+stagnation line only.
 """
 
 from __future__ import annotations
@@ -101,7 +101,7 @@ def cylinder_stagnation(v: float, t_static: float, lwc_gm3: float, mvd_um: float
                         p_static: float = P_SEA_LEVEL, rh: float = 100.0,
                         beta0: float | None = None, beta0_convention: str = "lb",
                         beta0_curve: tuple | None = None, model: str = "aih",
-                        ambient_vapour: str = "ice") -> StagnationBalance:
+                        ambient_vapour: str = "ice", water_cp: str = "ambient") -> StagnationBalance:
     """Stagnation-line balance of a cylinder (module docstring).
 
     Parameters
@@ -123,6 +123,12 @@ def cylinder_stagnation(v: float, t_static: float, lwc_gm3: float, mvd_um: float
     ambient_vapour : "ice" or "water" saturation of the free stream for the AIH evaporation term. The table
         shares fix it: the implied driving potential dB (Q_evap/Q_conv) is matched to a median +1 % with
         saturation over ice and -7 % over water (report section 3).
+    water_cp : specific heat of the impinging water in Q_warm (eq. 2-43) for ``model="aih"``: "ambient" =
+        c_w of supercooled water at the static temperature (``properties.cp_water_supercooled``, Pruppacher &
+        Klett); "constant" = 4218 J/(kg K) (0 C). The table's own shares fix it independently of h and beta0:
+        Q_warm/Q_freeze = c_w dT/(n L_f), so n pct_warm/pct_freeze = c_w dT/L_f; over the 21 rows at -26 C its
+        median is 1.054 times the constant-c_w value (4218 x 26/3.34e5), and Pruppacher & Klett at -26 C give
+        4447/4218 = 1.054; at -6 C the table gives 0.99, P&K 1.006 (report section 3).
     """
     tf = 0.5 * (t_static + pr.T_MELT)
     mu_f, k_f = float(pr.mu_air(tf)), float(pr.k_air(tf))
@@ -152,6 +158,12 @@ def cylinder_stagnation(v: float, t_static: float, lwc_gm3: float, mvd_um: float
     p0 = p_static * (t0 / t_static) ** 3.5
     sc = mu_f / (rho_f * float(pr.d_vapour(tf, p_static)))
     m = beta0 * lwc_gm3 * 1e-3 * v
+    if water_cp == "ambient":
+        c_w = float(pr.cp_water_supercooled(t_static))
+    elif water_cp == "constant":
+        c_w = pr.CP_WATER
+    else:
+        raise ValueError(f"unknown water_cp {water_cp!r} (ambient or constant)")
     if model == "aih":
         q_aero = h * v**2 / (2 * pr.CP_AIR)
         q_ke = m * v**2 / 2
@@ -161,7 +173,7 @@ def cylinder_stagnation(v: float, t_static: float, lwc_gm3: float, mvd_um: float
             me = min(_aih_evaporation(h, ts, t_static, p_static, p0, t0, prn, sc, rh, ambient_vapour), m)
             lat = pr.L_SUBLIMATION if ts < pr.T_MELT else pr.L_VAPOUR
             src = n * m * (pr.L_FUSION + pr.CP_ICE * max(pr.T_MELT - ts, 0.0)) + q_aero + q_ke
-            snk = h * (ts - t_static) + m * pr.CP_WATER * (max(ts, pr.T_MELT) - t_static) + me * lat
+            snk = h * (ts - t_static) + m * c_w * (max(ts, pr.T_MELT) - t_static) + me * lat
             return src - snk, me
 
         r0, _ = balance(pr.T_MELT, 0.0)
@@ -184,7 +196,7 @@ def cylinder_stagnation(v: float, t_static: float, lwc_gm3: float, mvd_um: float
             freezing_fraction=float(nf), surface_temperature=float(ts), beta0=float(beta0), htc=float(h),
             q_aero=float(q_aero), q_freeze=float(nf * m * (pr.L_FUSION + pr.CP_ICE * (pr.T_MELT - min(ts, pr.T_MELT)))),
             q_ke=float(q_ke), q_conv=float(h * (ts - t_static)), q_evap=float(me * lat),
-            q_warm=float(m * pr.CP_WATER * (tstar - t_static)))
+            q_warm=float(m * c_w * (tstar - t_static)))
     if model != "messinger":
         raise ValueError(f"unknown model {model!r}")
     r = np.sqrt(prn)
