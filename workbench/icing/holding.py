@@ -23,6 +23,7 @@ sections (rime and streamlined shapes; horned glaze shapes often do not converge
 
 from __future__ import annotations
 
+import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Sequence
@@ -199,6 +200,11 @@ def _xfoil_point(x: np.ndarray, y: np.ndarray, alpha_deg: float, re: float, mach
     return {"cl": p.cl, "cd": p.cd, "cm": p.cm, "status": p.status}
 
 
+def _say(msg: str) -> None:
+    """Progress of the serial stages on stderr (the sweeps show their own progress bars)."""
+    print(f"[holding] {msg}", file=sys.stderr, flush=True)
+
+
 def iced_increment(clean: tuple[np.ndarray, np.ndarray], iced: tuple[np.ndarray, np.ndarray], alpha_deg: float,
                    re: float, mach: float) -> dict[str, Any]:
     """XFOIL on the clean (Ncrit 9) and the iced (Ncrit 1) section at one alpha: d(cl), d(cd), both statuses.
@@ -210,11 +216,13 @@ def iced_increment(clean: tuple[np.ndarray, np.ndarray], iced: tuple[np.ndarray,
     (smoothing rounds the horns and lowers the drag increment: a stated approximation, never silent).
     """
     out: dict[str, Any] = {"clean": _xfoil_point(*clean, alpha_deg, re, mach, 9.0), "iced_attempts": []}
+    _say(f"XFOIL clean section at alpha {alpha_deg:.2f} deg: {out['clean']['status']}")
     ix, iy = iced
     for sigma in SMOOTHING_LADDER:
         xs, ys = smooth_contour(ix, iy, sigma)
         pt = {**_xfoil_point(xs, ys, alpha_deg, re, mach, 1.0), "smoothing_sigma_c": sigma}
         out["iced_attempts"].append(pt)
+        _say(f"XFOIL iced section, smoothing width {sigma:g} c: {pt['status']}")
         if pt["status"] == "converged":
             break
     out["iced"] = out["iced_attempts"][-1]
@@ -286,6 +294,7 @@ def run_study(ac: Aircraft, db: Databank, out_dir: Path, *, scenarios: Sequence[
                                        "stations": [{k: v for k, v in s.items() if k != "_shape"} for s in p["stations"]]})
         if rows:
             p, s = max(rows, key=lambda ps: ps[1]["accretion"]["max_ice_thickness_over_chord"])
+            _say(f"{sc.name}: worst shape {p['atm'].name} station {s['station']}; XFOIL clean vs iced")
             inc = iced_increment(lewice_order(s["airfoil"]), s["_shape"], s["alpha_2d_deg"], s["reynolds"], float(p["air"].mach))
             entry["worst"] = {"atmosphere": p["atm"].name, "station": s["station"], "alpha_2d_deg": s["alpha_2d_deg"],
                               "max_ice_thickness_over_chord": s["accretion"]["max_ice_thickness_over_chord"], **inc}
