@@ -150,11 +150,46 @@ def _clean(obj: Any) -> Any:
     return obj
 
 
+# Largest trailing-edge gap (chord units) read as a blunt trailing edge rather than an unclosed contour.
+BLUNT_TE_MAX_GAP = 0.005
+
+
+def read_clean_body(geometry_path: str | Path) -> "lewice_io.Body":
+    """Read a clean ``.xyd`` for the solver; a blunt trailing edge is closed to a sharp one, with a warning.
+
+    LEWICE's own validation geometries include open, blunt trailing edges (NLF414.XYD: first point
+    (1, -0.02751), last (1, -0.02712), a 0.0004 c base). A gap of at most :data:`BLUNT_TE_MAX_GAP` chords
+    between two end points at the body's most aft x (within the same tolerance) is closed by moving both
+    to their midpoint (a change of half the gap at the trailing edge, far from any ice; the panel method's
+    Kutta condition then sits at a sharp edge). A larger gap, or ends away from the trailing edge, is left
+    open and the solver refuses it as unclosed (``GeometryError`` naming both points).
+    """
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*contour is not closed.*")
+        body = lewice_io.read_xyd(geometry_path)
+    if body.is_closed:
+        return body
+    x, y = np.array(body.x, float), np.array(body.y, float)
+    aft = float(x.max())
+    gap = body.closure_gap
+    if gap <= BLUNT_TE_MAX_GAP and min(x[0], x[-1]) >= aft - BLUNT_TE_MAX_GAP:
+        xm, ym = 0.5 * (x[0] + x[-1]), 0.5 * (y[0] + y[-1])
+        x[0] = x[-1] = xm
+        y[0] = y[-1] = ym
+        warnings.warn(f"{geometry_path}: blunt trailing edge (gap {gap:.3g} c between the first and last point) "
+                      f"closed to a sharp one at ({xm:.6g}, {ym:.6g})", lewice_io.LewiceGeometryWarning, stacklevel=2)
+        return lewice_io.Body(x, y, body.name, body.source)
+    warnings.warn(f"{geometry_path}: contour is not closed: gap {gap:.3g} c between the first ({x[0]:.6g}, "
+                  f"{y[0]:.6g}) and last ({x[-1]:.6g}, {y[-1]:.6g}) point", lewice_io.LewiceGeometryWarning,
+                  stacklevel=2)
+    return body
+
+
 def run_case(inp_path: str | Path, geometry_path: str | Path, out_dir: str | Path | None = None,
              progress: bool = False) -> tuple[AccretionResult, dict[str, Any]]:
     """Read a LEWICE ``.inp`` and ``.xyd``, run the native solver, optionally write the output files."""
     inp = lewice_io.read_input(inp_path)
-    body = lewice_io.read_xyd(geometry_path)
+    body = read_clean_body(geometry_path)
     cond, settings = case_from_input(inp)
     result = run_accretion(body.x, body.y, cond, settings, progress=progress)
     if out_dir is not None:

@@ -24,7 +24,7 @@ import numpy as np
 import lewice_io
 
 from . import geometry as geo
-from .case import case_from_input
+from .case import case_from_input, read_clean_body
 from .solver import run_accretion
 
 
@@ -91,7 +91,7 @@ def compare_case(case: IrtCase, threshold: float = 5e-4) -> IrtComparison:
     inp = lewice_io.read_input(case.inp)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        body = lewice_io.read_xyd(case.geometry)
+        body = read_clean_body(case.geometry)
         cond, settings = case_from_input(inp)
         res = run_accretion(body.x, body.y, cond, settings)
     sim = geo.shape_metrics(res.clean_x, res.clean_y, res.final_x, res.final_y, threshold)
