@@ -335,17 +335,30 @@ def irt_section(ref: Path, out: Path, jobs: int, quick: bool) -> tuple[str, dict
         f"limits {v.get('median_icing_limit_error_pct_chord', float('nan')):.2f} % c" for af, v in by_af.items()), "",
         "23014MOD and 4415MOD tracings are flagged as misaligned with their geometry in the reference notes "
         "(tapered model / separate chord file), so they are reported separately.", "",
-        "Not met: the ~11 % goal. Diagnosis so far (nothing changed in the accretion model for it): the step-1 "
-        "physics agrees with LEWICE 3.2 on its case 1 (= IRT run 072501): beta_max +0.9 %, and the HTC against "
-        "its htc.dat is within ~5-10 % in the laminar region with the same transition points, ~14 % high at the "
-        "turbulent peak behind the upper transition and with a one-CV spike at the stagnation CV. The first "
-        "step's ice is ~10 % thicker at its peak (runback freezing just behind the upper transition), and the "
-        "difference then grows step by step (growth history in section 5: increments 0.0021 -> 0.0039 c per step "
-        "against LEWICE's 0.0019 -> 0.0026): the peak feeds back through beta_max (0.69 -> 0.79, LEWICE 0.69 -> "
-        "0.73) and the HTC. The GLC305 runs "
-        "classed rime have the same signature: rime at the stagnation CV but glaze CVs inside the catch whose "
-        "runback piles up in a few CVs (run 080105: 1.6-2.1 times the per-step t_max in one CV), hence the "
-        "over-predicted maximum thickness with an under-predicted area.", "",
+        "Regime: \"rime\" = step-1 stagnation freezing fraction n0 >= 0.7 (`validation.RIME_N0`; no run of this "
+        "database reaches n0 = 1 at the stagnation line), \"glaze\" below.", "",
+        "Not met: the ~11 % goal. Changed in this revision: the HTC of the stagnation CV was a one-CV spike "
+        "(~2x its neighbours; 611 W/m^2 K on LEWICE 3.2 example case 1 against its htc.dat's 319) because the "
+        "edge-speed filter ran over |Vt| and filled in its zero; the signed speed is filtered now and that CV is "
+        "in linear stagnation flow (327 W/m^2 K). The spike set n0 and the roughness: case 1 n0 0.25 -> 0.16, and "
+        "the 15 GLC305 runs it pushed to n0 = 1 (the former rime group) are at 0.72-0.96. All 120 runs: "
+        "thickness 14.5 -> 13.9 %, limits 3.47 -> 3.27 % c; 13 of those 15 runs improved, but the group's median "
+        "is set by run 073102 (19.3 -> 23.9 %).", "",
+        "Tried and not kept (full sweeps): the turbulent momentum thickness of THEORY.md §6 as printed (laminar "
+        "theta at transition plus growth from zero): it puts case 1's upper turbulent HTC peak where htc.dat has "
+        "it (1450 vs 1457 W/m^2 K at s/c 0.0206 vs 0.0202; 1679 at 0.0147 otherwise) and case 1's final max "
+        "thickness from 0.0192 to 0.0171 c (LEWICE 0.0140), but glaze runs get worse (14.0 -> 16.4 %). "
+        "LEWICE's film rule (runback limited to rho_l V_e/2, excess held in the CV) does not bind at these "
+        "conditions (only below a ~9 nm film). Spreading the ice mass over 0/3/6 panels and finer panelling "
+        "change case 1 by < 2 %.", "",
+        "Diagnosis of what remains: (1) the medians mix errors of opposite sign: GLC305 is over-predicted "
+        "(+17..+19 % signed), 23014MOD (-9 %) and 4415MOD (-15 %) under-predicted (their tracings are the "
+        "misaligned ones), so thinning alone cannot reach 11 % on all runs; (2) runback piles up behind the "
+        "upper transition step after step (run 080105: one CV gets 1.5-1.8 times the per-step t_max every "
+        "step, and the ridge grows along its own normal); (3) at matching HTC LEWICE keeps 10-35 % more ice "
+        "forward on case 1 step 1, and its upper ice ends by s = 0.014 c, so less water reaches the transition: "
+        "most likely LEWICE 3.2's transient conduction term, whose form the sources do not print (not "
+        "implemented).", "",
         "![irt](irt_scatter.png)", ""]
     return "\n".join(md), {"all": summ, "aligned": summ_rel, "by_airfoil": by_af, "n_failed": int(len(failed))}
 

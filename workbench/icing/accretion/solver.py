@@ -260,8 +260,11 @@ def run_accretion(x: NDArray[np.float64], y: NDArray[np.float64], cond: IcingCon
         i0, i1 = (k0 - 1, k0) if sol.vt[k0] >= 0 else (k0, k0 + 1)
         w = sol.vt[i0] / (sol.vt[i0] - sol.vt[i1])
         s_stag = sm[i0] + w * (sm[i1] - sm[i0])
-        # BL edge speed: the panel-scale noise of an iced surface is filtered (binomial, +-smooth_panels)
-        ue = geo.smooth_periodic(es.ve, settings.smooth_panels) * vinf
+        # BL edge speed: the panel-scale noise of an iced surface is filtered (binomial, +-smooth_panels); the
+        # signed speed is filtered, so that the filter does not fill in the zero of |Vt| at the stagnation point
+        # (filtering |Vt| made the stagnation CV's HTC a one-CV spike of ~2x its neighbours: 611 W/m^2K on LEWICE
+        # 3.2 example case 1 against htc.dat's 319; 327 with the signed filter)
+        ue = np.abs(geo.smooth_periodic(np.sign(sol.vt) * es.ve, settings.smooth_panels)) * vinf
         te = es.te * tinf
         pe = es.pe * pinf
         rho_e = pe / (pr.R_AIR * te)

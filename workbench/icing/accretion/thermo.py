@@ -10,6 +10,9 @@ Sources (THEORY.md section numbers; tags as there)
 * Turbulent rough-wall HTC (§6, Kays & Crawford [R/S]): St = (Cf/2) / [Pr_t + sqrt(Cf/2)/St_k],
   St_k = 1.92 Re_k^-0.45 Pr^-0.8, Cf/2 = 0.1681 / ln(864 theta/ks + 2.568)^2, turbulent theta =
   0.036 nu^0.2 Ue^-3.29 (int Ue^3.86 ds)^0.8 continued from the laminar theta at transition.
+* Stagnation CV: the CV holding the stagnation point is in linear stagnation flow, Ue = (dUe/ds) s with the
+  gradient from the next CV, on both sides (with the solver's signed edge-speed filter this puts the
+  stagnation HTC of LEWICE 3.2 example case 1 at 327 W/m^2K against htc.dat's 319).
 * Roughness (§6, LEWICE 2.0 [V-fig]/[S]): ks = 0.5 sqrt(0.15 + 0.3/n0) mm, n0 = stagnation freezing
   fraction (here from the stagnation-CV balance with the smooth-wall HTC), n0 clipped to [0.02, 1].
 * Recovery temperature (AIAA 2002 eq. 17): T_rec = T0 [1 + r (g-1)/2 M_e^2] / [1 + (g-1)/2 M_e^2],
@@ -72,8 +75,9 @@ def boundary_layer(s: NDArray[np.float64], ue: NDArray[np.float64], rho: NDArray
     ``smooth=True`` keeps the layer laminar (used for the stagnation freezing fraction n0).
     """
     ue = np.maximum(ue, 1e-6 * max(float(ue.max()), 1.0))
-    if len(s) > 1 and ue[0] < ue[1] * s[0] / s[1]:
-        # the first CV straddles the stagnation point: linear stagnation flow Ue = (dUe/ds) s
+    if len(s) > 1:
+        # the first CV holds the stagnation point: linear stagnation flow Ue = (dUe/ds) s (its midpoint speed
+        # belongs to one side only)
         ue = ue.copy()
         ue[0] = ue[1] * s[0] / s[1]
     mu = pr.mu_air(t_e)

@@ -9,7 +9,10 @@ tracings of a run:
 * icing limits: |s_sim - s_exp| in % chord (upper and lower limits),
 * max thickness: |t_sim - t_exp| / t_max in %, with t_max = LWC V t / rho_ice (CR-1999-208690 eq. 3).
 
-Runs are classified rime when the step-1 stagnation freezing fraction n0 >= 0.99, glaze otherwise.
+Runs are classified "rime" when the step-1 stagnation freezing fraction n0 >= :data:`RIME_N0` (0.7: most of
+the water freezes where it hits, rime and rime-like mixed shapes), "glaze" otherwise. No run of this database
+has n0 = 1 at the stagnation line (the largest is 0.96, GLC305 run 080402 at 241 K); the 15 GLC305 runs above
+0.7 are the ones an HTC spike at the stagnation CV used to push to n0 = 1.
 The folder layout is the one of the LEWICE 3.2 distribution's ``BATCH`` directory.
 """
 
@@ -86,6 +89,9 @@ class IrtComparison:
         return asdict(self)
 
 
+RIME_N0 = 0.7  # stagnation freezing fraction from which a run counts as rime (module docstring)
+
+
 def compare_case(case: IrtCase, threshold: float = 5e-4) -> IrtComparison:
     """Run one IRT case and compare it with the average of its tracings (see module docstring)."""
     inp = lewice_io.read_input(case.inp)
@@ -106,7 +112,7 @@ def compare_case(case: IrtCase, threshold: float = 5e-4) -> IrtComparison:
     t_max = cond.lwc_gm3 * 1e-3 * cond.vinf * cond.time_s / settings.ice_density / cond.chord_m
     n0 = res.steps[0].n0
     return IrtComparison(
-        case.airfoil, case.run, "rime" if n0 >= 0.99 else "glaze", n0, t_max, sim.max_thickness, e_t,
+        case.airfoil, case.run, "rime" if n0 >= RIME_N0 else "glaze", n0, t_max, sim.max_thickness, e_t,
         sim.upper_limit, e_u, sim.lower_limit, e_l, sim.area, e_a,
         100 * abs(sim.max_thickness - e_t) / t_max, 100 * abs(sim.upper_limit - e_u),
         100 * abs(sim.lower_limit - e_l), res.run_time_s, len(res.steps))
