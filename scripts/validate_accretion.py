@@ -165,14 +165,12 @@ def aih_section(ref: Path, out: Path) -> tuple[str, dict]:
     names = ["src_aero_heating", "src_droplet_freezing", "src_droplet_KE", "sink_convection", "sink_evaporation",
              "sink_droplet_warming"]
     fig = pd.read_csv(ref / "lewice" / "validation" / "aih_fig2-43_cylinder_beta0_vs_K0_digitized.csv")
+    aih = dict(model="aih", beta0_convention="curve", beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()),
+               ambient_vapour="ice")
     variants = {  # label -> cylinder_stagnation keywords
-        "aih": dict(model="aih", beta0_convention="curve", beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()),
-                    ambient_vapour="ice"),
-        "aih_constant_cw": dict(model="aih", beta0_convention="curve",
-                                beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()), ambient_vapour="ice",
-                                water_cp="constant"),
-        "aih_water_ambient": dict(model="aih", beta0_convention="curve",
-                                  beta0_curve=(fig.K0.to_numpy(), fig.beta0_cylinder.to_numpy()), ambient_vapour="water"),
+        "aih": aih,
+        "aih_constant_cw": {**aih, "water_cp": "constant"},
+        "aih_water_ambient": {**aih, "ambient_vapour": "water"},
         "messinger_kernel": dict(model="messinger", beta0_convention="aih_fig2_43"),
     }
     res = {}

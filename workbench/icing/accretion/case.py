@@ -164,25 +164,18 @@ def read_clean_body(geometry_path: str | Path) -> "lewice_io.Body":
     Kutta condition then sits at a sharp edge). A larger gap, or ends away from the trailing edge, is left
     open and the solver refuses it as unclosed (``GeometryError`` naming both points).
     """
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message=".*contour is not closed.*")
-        body = lewice_io.read_xyd(geometry_path)
-    if body.is_closed:
-        return body
+    body = lewice_io.read_xyd(geometry_path, check=False)
     x, y = np.array(body.x, float), np.array(body.y, float)
-    aft = float(x.max())
     gap = body.closure_gap
-    if gap <= BLUNT_TE_MAX_GAP and min(x[0], x[-1]) >= aft - BLUNT_TE_MAX_GAP:
+    if not body.is_closed and gap <= BLUNT_TE_MAX_GAP and min(x[0], x[-1]) >= x.max() - BLUNT_TE_MAX_GAP:
         xm, ym = 0.5 * (x[0] + x[-1]), 0.5 * (y[0] + y[-1])
         x[0] = x[-1] = xm
         y[0] = y[-1] = ym
         warnings.warn(f"{geometry_path}: blunt trailing edge (gap {gap:.3g} c between the first and last point) "
                       f"closed to a sharp one at ({xm:.6g}, {ym:.6g})", lewice_io.LewiceGeometryWarning, stacklevel=2)
-        return lewice_io.Body(x, y, body.name, body.source)
-    warnings.warn(f"{geometry_path}: contour is not closed: gap {gap:.3g} c between the first ({x[0]:.6g}, "
-                  f"{y[0]:.6g}) and last ({x[-1]:.6g}, {y[-1]:.6g}) point", lewice_io.LewiceGeometryWarning,
-                  stacklevel=2)
-    return body
+        body = lewice_io.Body(x, y, body.name, body.source)
+    # the reader's own checks (closure, orientation, spikes) on what the solver gets
+    return lewice_io.check_body(body)
 
 
 def run_case(inp_path: str | Path, geometry_path: str | Path, out_dir: str | Path | None = None,
