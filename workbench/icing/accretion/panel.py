@@ -131,19 +131,49 @@ def solve_panels(x: NDArray[np.float64], y: NDArray[np.float64], alpha_rad: floa
                          2.0 * gam * float(length.sum()) / chord)
 
 
+@dataclass(frozen=True)
+class FieldPanels:
+    """Per-panel constants of the off-body velocity (computed once per solution, used per field point).
+
+    ``tx, ty`` unit tangents, ``ln`` lengths, ``lfar2`` = (FAR_FIELD ln)^2, ``xm, ym`` midpoints,
+    ``qn`` = q / 2 pi per panel, ``gn`` = gamma / 2 pi.
+    """
+
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    tx: NDArray[np.float64]
+    ty: NDArray[np.float64]
+    ln: NDArray[np.float64]
+    lfar2: NDArray[np.float64]
+    xm: NDArray[np.float64]
+    ym: NDArray[np.float64]
+    qn: NDArray[np.float64]
+    gn: float
+
+    @classmethod
+    def of(cls, sol: PanelSolution) -> "FieldPanels":
+        dx, dy = np.diff(sol.x), np.diff(sol.y)
+        ln = np.hypot(dx, dy)
+        return cls(np.ascontiguousarray(sol.x, dtype=float), np.ascontiguousarray(sol.y, dtype=float),
+                   dx / ln, dy / ln, ln, (FAR_FIELD * ln) ** 2, 0.5 * (sol.x[:-1] + sol.x[1:]),
+                   0.5 * (sol.y[:-1] + sol.y[1:]), np.asarray(sol.q, dtype=float) / TWO_PI, sol.gamma / TWO_PI)
+
+    def args(self) -> tuple:
+        """Positional arguments of :func:`vel_point` after the field point."""
+        return (self.x, self.y, self.tx, self.ty, self.ln, self.lfar2, self.xm, self.ym, self.qn, self.gn)
+
+
 @numba.njit(cache=True, fastmath=True)
-def vel_point(px, py, x, y, q, gamma, cosa, sina, far2):  # pragma: no cover - numba
-    """Velocity at one field point and its distance to the nearest node (see :func:`velocity`)."""
+def vel_point(px, py, x, y, tx, ty, ln, lfar2, xm, ym, qn, gn):  # pragma: no cover - numba
+    """Velocity (free stream excluded) at one field point and its distance to the nearest node.
+
+    Arguments after the point are :meth:`FieldPanels.args`; see :func:`velocity`.
+    """
     n = x.shape[0] - 1
-    uu = cosa
-    vv = sina
+    uu = 0.0
+    vv = 0.0
     dm = 1e300
     for j in range(n):
-        tx = x[j + 1] - x[j]
-        ty = y[j + 1] - y[j]
-        ln = np.sqrt(tx * tx + ty * ty)
-        tx /= ln
-        ty /= ln
         ax = px - x[j]
         ay = py - y[j]
         bx = px - x[j + 1]
@@ -152,33 +182,35 @@ def vel_point(px, py, x, y, q, gamma, cosa, sina, far2):  # pragma: no cover - n
         rb2 = bx * bx + by * by
         if ra2 < dm:
             dm = ra2
-        if ra2 > far2 * ln * ln and rb2 > far2 * ln * ln:
+        if ra2 > lfar2[j] and rb2 > lfar2[j]:
             # far field: point source and point vortex at the panel midpoint (error O((l/r)^2))
-            mx = px - 0.5 * (x[j] + x[j + 1])
-            my = py - 0.5 * (y[j] + y[j + 1])
-            r2 = mx * mx + my * my
-            cq = q[j] * ln / (2.0 * np.pi * r2)
-            cg = gamma * ln / (2.0 * np.pi * r2)
+            mx = px - xm[j]
+            my = py - ym[j]
+            c = ln[j] / (mx * mx + my * my)
+            cq = qn[j] * c
+            cg = gn * c
             uu += cq * mx + cg * my
             vv += cq * my - cg * mx
             continue
         lg = 0.5 * np.log(rb2 / ra2)
         be = np.arctan2(ax * by - ay * bx, ax * bx + ay * by)
-        uxi = (-q[j] * lg + gamma * be) / (2.0 * np.pi)
-        ueta = (q[j] * be + gamma * lg) / (2.0 * np.pi)
-        uu += uxi * tx - ueta * ty
-        vv += uxi * ty + ueta * tx
+        uxi = -qn[j] * lg + gn * be
+        ueta = qn[j] * be + gn * lg
+        uu += uxi * tx[j] - ueta * ty[j]
+        vv += uxi * ty[j] + ueta * tx[j]
     return uu, vv, np.sqrt(dm)
 
 
 @numba.njit(cache=True, fastmath=True)
-def _velocity_kernel(px, py, x, y, q, gamma, cosa, sina, far2):  # pragma: no cover - numba
+def _velocity_kernel(px, py, cosa, sina, x, y, tx, ty, ln, lfar2, xm, ym, qn, gn):  # pragma: no cover - numba
     m = px.shape[0]
     u = np.empty(m)
     v = np.empty(m)
     dmin = np.empty(m)
     for k in range(m):
-        u[k], v[k], dmin[k] = vel_point(px[k], py[k], x, y, q, gamma, cosa, sina, far2)
+        uk, vk, dmin[k] = vel_point(px[k], py[k], x, y, tx, ty, ln, lfar2, xm, ym, qn, gn)
+        u[k] = cosa + uk
+        v[k] = sina + vk
     return u, v, dmin
 
 
@@ -194,8 +226,7 @@ def velocity(sol: PanelSolution, px: NDArray[np.float64], py: NDArray[np.float64
     u, v : velocity components; dmin : distance to the nearest body node (for step control).
     """
     return _velocity_kernel(np.ascontiguousarray(px, dtype=float), np.ascontiguousarray(py, dtype=float),
-                            sol.x, sol.y, sol.q, sol.gamma, np.cos(sol.alpha_rad), np.sin(sol.alpha_rad),
-                            FAR_FIELD**2)
+                            np.cos(sol.alpha_rad), np.sin(sol.alpha_rad), *FieldPanels.of(sol).args())
 
 
 @dataclass(frozen=True)

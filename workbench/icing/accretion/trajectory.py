@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.interpolate import PchipInterpolator
 
-from .panel import FAR_FIELD, PanelSolution, vel_point, velocity
+from .panel import FieldPanels, PanelSolution, vel_point, velocity
 
 
 # Langmuir & Blodgett (1946) Table I: cd Re/24 of a sphere against the drop Reynolds number (the drag L&B used for
@@ -108,31 +108,29 @@ def terminal_slip(p: DropletParams) -> float:
 
 
 @numba.njit(cache=True)
-def _segment_hits(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
-    """First crossing of each step segment with the body polygon: (panel index or -1, panel fraction, t)."""
-    m = x0.shape[0]
+def _first_crossing(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
+    """First crossing of the step segment (x0, y0)-(x1, y1) with the body polygon: (panel index or -1, fraction)."""
     n = bx.shape[0] - 1
-    idx = np.full(m, -1)
-    frac = np.zeros(m)
-    tbest = np.full(m, 2.0)
-    for k in range(m):
-        dx = x1[k] - x0[k]
-        dy = y1[k] - y0[k]
-        for j in range(n):
-            ex = bx[j + 1] - bx[j]
-            ey = by[j + 1] - by[j]
-            den = dx * ey - dy * ex
-            if den == 0.0:
-                continue
-            wx = bx[j] - x0[k]
-            wy = by[j] - y0[k]
-            t = (wx * ey - wy * ex) / den
-            u = (wx * dy - wy * dx) / den
-            if 0.0 <= t <= 1.0 and 0.0 <= u <= 1.0 and t < tbest[k]:
-                tbest[k] = t
-                idx[k] = j
-                frac[k] = u
-    return idx, frac, tbest
+    dx = x1 - x0
+    dy = y1 - y0
+    best_t = 2.0
+    best_j = -1
+    best_u = 0.0
+    for j in range(n):
+        ex = bx[j + 1] - bx[j]
+        ey = by[j + 1] - by[j]
+        den = dx * ey - dy * ex
+        if den == 0.0:
+            continue
+        wx = bx[j] - x0
+        wy = by[j] - y0
+        t = (wx * ey - wy * ex) / den
+        u = (wx * dy - wy * dx) / den
+        if 0.0 <= t <= 1.0 and 0.0 <= u <= 1.0 and t < best_t:
+            best_t = t
+            best_j = j
+            best_u = u
+    return best_j, best_u
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -149,46 +147,79 @@ def _drag(re, law, tlr, tcd):  # pragma: no cover - numba
 
 
 @numba.njit(cache=True, fastmath=True)
-def _accel1(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, tlr, tcd):  # pragma: no cover - numba
-    ua, va, d = vel_point(x, y, bx, by, q, gamma, 1.0, 0.0, far2)
-    ru = ua - u
+def _accel1(x, y, u, v, fp, K, re_inf, grav, law, tlr, tcd):  # pragma: no cover - numba
+    """Drop acceleration in the flow frame (V_inf = 1 along +x), distance to the body and drag factor / K."""
+    ua, va, d = vel_point(x, y, *fp)
+    ru = ua + 1.0 - u
     rv = va - v
     f = _drag(re_inf * np.sqrt(ru * ru + rv * rv), law, tlr, tcd) / K
     return f * ru, f * rv - grav, d, f
 
 
 @numba.njit(cache=True, fastmath=True)
-def _rk4_steps(x, y, u, v, bx, by, q, gamma, far2, K, re_inf, grav, law, step_factor, min_step, max_step, tlr,
-               tcd):
-    """One RK4 step for every drop (step from the distance to the body); returns new state, distance, dt."""
-    m = x.shape[0]
-    xn = np.empty(m)
-    yn = np.empty(m)
-    un = np.empty(m)
-    vn = np.empty(m)
-    dd = np.empty(m)
-    hh = np.empty(m)
+def _rk4_step(xa, ya, ua, va, fp, K, re_inf, grav, law, step_factor, min_step, max_step, tlr,
+              tcd):  # pragma: no cover - numba
+    """One RK4 step of one drop (step from the distance to the body); returns new state, distance, dt."""
+    a1u, a1v, d, f = _accel1(xa, ya, ua, va, fp, K, re_inf, grav, law, tlr, tcd)
+    h = min(max(step_factor * d, min_step), max_step) / max(np.sqrt(ua * ua + va * va), 1e-3)
+    h = min(h, 1.5 / f)
+    k2x, k2y = ua + 0.5 * h * a1u, va + 0.5 * h * a1v
+    a2u, a2v, _, _ = _accel1(xa + 0.5 * h * ua, ya + 0.5 * h * va, k2x, k2y, fp, K, re_inf, grav, law, tlr, tcd)
+    k3x, k3y = ua + 0.5 * h * a2u, va + 0.5 * h * a2v
+    a3u, a3v, _, _ = _accel1(xa + 0.5 * h * k2x, ya + 0.5 * h * k2y, k3x, k3y, fp, K, re_inf, grav, law, tlr, tcd)
+    k4x, k4y = ua + h * a3u, va + h * a3v
+    a4u, a4v, _, _ = _accel1(xa + h * k3x, ya + h * k3y, k4x, k4y, fp, K, re_inf, grav, law, tlr, tcd)
+    xn = xa + h / 6.0 * (ua + 2 * k2x + 2 * k3x + k4x)
+    yn = ya + h / 6.0 * (va + 2 * k2y + 2 * k3y + k4y)
+    un = ua + h / 6.0 * (a1u + 2 * a2u + 2 * a3u + a4u)
+    vn = va + h / 6.0 * (a1v + 2 * a2v + 2 * a3v + a4v)
+    return xn, yn, un, vn, d, h
+
+
+@numba.njit(cache=True, fastmath=True)
+def _integrate_drops(x_release, y0, v_release, fp, K, re_inf, grav, law, step_factor, min_step, max_step, tlr,
+                     tcd, wrap, near_pad, xmax, ycen, y_out, t_stall, max_steps):  # pragma: no cover - numba
+    """Integrate each drop until it crosses a body panel, passes the body, leaves sideways or stalls.
+
+    Returns hit flag, wrap coordinate and point of impact, closest approach and the number of drops that did not
+    finish within ``max_steps`` steps. Crossings are tested exactly on each step segment for drops within
+    2 step lengths + ``near_pad`` of the body.
+    """
+    bx = fp[0]
+    by = fp[1]
+    m = y0.shape[0]
+    hit = np.zeros(m, dtype=np.bool_)
+    s_hit = np.full(m, np.nan)
+    xh = np.full(m, np.nan)
+    yh = np.full(m, np.nan)
+    closest = np.full(m, np.inf)
+    unfinished = 0
     for k in range(m):
-        xa, ya, ua, va = x[k], y[k], u[k], v[k]
-        a1u, a1v, d, f = _accel1(xa, ya, ua, va, bx, by, q, gamma, far2, K, re_inf, grav, law, tlr, tcd)
-        h = min(max(step_factor * d, min_step), max_step) / max(np.sqrt(ua * ua + va * va), 1e-3)
-        h = min(h, 1.5 / f)
-        k2x, k2y = ua + 0.5 * h * a1u, va + 0.5 * h * a1v
-        a2u, a2v, _, _ = _accel1(xa + 0.5 * h * ua, ya + 0.5 * h * va, k2x, k2y, bx, by, q, gamma, far2, K,
-                                 re_inf, grav, law, tlr, tcd)
-        k3x, k3y = ua + 0.5 * h * a2u, va + 0.5 * h * a2v
-        a3u, a3v, _, _ = _accel1(xa + 0.5 * h * k2x, ya + 0.5 * h * k2y, k3x, k3y, bx, by, q, gamma, far2, K,
-                                 re_inf, grav, law, tlr, tcd)
-        k4x, k4y = ua + h * a3u, va + h * a3v
-        a4u, a4v, _, _ = _accel1(xa + h * k3x, ya + h * k3y, k4x, k4y, bx, by, q, gamma, far2, K, re_inf, grav,
-                                 law, tlr, tcd)
-        xn[k] = xa + h / 6.0 * (ua + 2 * k2x + 2 * k3x + k4x)
-        yn[k] = ya + h / 6.0 * (va + 2 * k2y + 2 * k3y + k4y)
-        un[k] = ua + h / 6.0 * (a1u + 2 * a2u + 2 * a3u + a4u)
-        vn[k] = va + h / 6.0 * (a1v + 2 * a2v + 2 * a3v + a4v)
-        dd[k] = d
-        hh[k] = h
-    return xn, yn, un, vn, dd, hh
+        x, y, u, v = x_release, y0[k], 1.0, v_release
+        elapsed = 0.0
+        done = False
+        for _ in range(max_steps):
+            xn, yn, un, vn, d, h = _rk4_step(x, y, u, v, fp, K, re_inf, grav, law, step_factor, min_step, max_step,
+                                             tlr, tcd)
+            if d < closest[k]:
+                closest[k] = d
+            if d < 2.0 * np.sqrt((xn - x) ** 2 + (yn - y) ** 2) + near_pad:
+                j, fr = _first_crossing(x, y, xn, yn, bx, by)
+                if j >= 0:
+                    hit[k] = True
+                    s_hit[k] = wrap[j] + fr * (wrap[j + 1] - wrap[j])
+                    xh[k] = bx[j] + fr * (bx[j + 1] - bx[j])
+                    yh[k] = by[j] + fr * (by[j + 1] - by[j])
+                    done = True
+                    break
+            x, y, u, v = xn, yn, un, vn
+            elapsed += h
+            if elapsed > t_stall or x > xmax or abs(y - ycen) > y_out:
+                done = True
+                break
+        if not done:
+            unfinished += 1
+    return hit, s_hit, xh, yh, closest, unfinished
 
 
 @dataclass
@@ -229,6 +260,7 @@ class TrajectorySolver:
         self.max_steps = max_steps
         self.wrap = np.concatenate([[0.0], np.cumsum(sol.length)])
         self._law = {"langmuir_blodgett": 0, "schiller_naumann": 1, "langmuir_blodgett_table": 2}[params.drag_law]
+        self._field = FieldPanels.of(sol).args()
         self.x_release = self._release_x(max_release)
         self.w_term = terminal_slip(params)
 
@@ -247,57 +279,19 @@ class TrajectorySolver:
 
     def integrate(self, y0: NDArray[np.float64]) -> TrajectoryResult:
         """Integrate drops released at (x_release, y0) until they hit the body or pass it."""
-        y0 = np.asarray(y0, dtype=float)
-        m = len(y0)
-        x = np.full(m, self.x_release)
-        y = y0.copy()
-        u = np.ones(m)
-        v = np.full(m, -self.w_term)
-        active = np.ones(m, bool)
-        hit = np.zeros(m, bool)
-        s_hit = np.full(m, np.nan)
-        xh = np.full(m, np.nan)
-        yh = np.full(m, np.nan)
-        closest = np.full(m, np.inf)
+        y0 = np.ascontiguousarray(y0, dtype=float)
         xmax = float(self.sol.x.max())
         ymin, ymax = float(self.sol.y.min()), float(self.sol.y.max())
-        bx, by = self.sol.x, self.sol.y
         # a drop still in flight after this time has stalled (e.g. on the stagnation streamline below the
         # critical inertia parameter, where it approaches the body asymptotically): it is a miss
         t_stall = 4.0 * (xmax - self.x_release) + 20.0 * self.size
-        elapsed = np.zeros(m)
-        for _ in range(self.max_steps):
-            ia = np.flatnonzero(active)
-            if ia.size == 0:
-                break
-            xa, ya, ua, va = x[ia], y[ia], u[ia], v[ia]
-            xn, yn, un, vn, d, h = _rk4_steps(xa, ya, ua, va, bx, by, self.sol.q, self.sol.gamma, FAR_FIELD**2,
-                                              self.p.K, self.p.re_inf, self.p.gravity, self._law,
-                                              self.step_factor, self.min_step, self.max_step, _LB_LOG_RE,
-                                              LB_TABLE_I_CDRE24)
-            closest[ia] = np.minimum(closest[ia], d)
-            # exact crossing test for the drops near the body
-            step_len = np.hypot(xn - xa, yn - ya)
-            near = d < 2.0 * step_len + 4.0 * float(self.sol.length.max())
-            if np.any(near):
-                jn = np.flatnonzero(near)
-                pj, fr, _ = _segment_hits(xa[jn], ya[jn], xn[jn], yn[jn], bx, by)
-                got = pj >= 0
-                if np.any(got):
-                    g = ia[jn[got]]
-                    pj, fr = pj[got], fr[got]
-                    hit[g] = True
-                    active[g] = False
-                    s_hit[g] = self.wrap[pj] + fr * self.sol.length[pj]
-                    xh[g] = bx[pj] + fr * (bx[pj + 1] - bx[pj])
-                    yh[g] = by[pj] + fr * (by[pj + 1] - by[pj])
-            x[ia], y[ia], u[ia], v[ia] = xn, yn, un, vn
-            elapsed[ia] += h
-            gone = (elapsed[ia] > t_stall) | (x[ia] > xmax) | (np.abs(y[ia] - 0.5 * (ymin + ymax)) > 3.0 * self.size + abs(
-                self.x_release))
-            active[ia[gone]] = False
-        else:
-            raise TrajectoryError(f"{int(active.sum())} droplet trajectories did not finish within "
+        hit, s_hit, xh, yh, closest, unfinished = _integrate_drops(
+            self.x_release, y0, -self.w_term, self._field, self.p.K, self.p.re_inf, self.p.gravity, self._law,
+            self.step_factor, self.min_step, self.max_step, _LB_LOG_RE, LB_TABLE_I_CDRE24, self.wrap,
+            4.0 * float(self.sol.length.max()), xmax, 0.5 * (ymin + ymax), 3.0 * self.size + abs(self.x_release),
+            t_stall, self.max_steps)
+        if unfinished:
+            raise TrajectoryError(f"{unfinished} droplet trajectories did not finish within "
                                   f"{self.max_steps} steps")
         return TrajectoryResult(y0, hit, s_hit, xh, yh, closest)
 
