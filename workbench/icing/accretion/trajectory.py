@@ -179,46 +179,54 @@ def _rk4_step(xa, ya, ua, va, fp, K, re_inf, grav, law, step_factor, min_step, m
 @numba.njit(cache=True, fastmath=True)
 def _integrate_drops(x_release, y0, v_release, fp, K, re_inf, grav, law, step_factor, min_step, max_step, tlr,
                      tcd, wrap, near_pad, xmax, ycen, y_out, t_stall, max_steps):  # pragma: no cover - numba
-    """Integrate each drop until it crosses a body panel, passes the body, leaves sideways or stalls.
+    """Integrate all drops together, one RK4 step of every drop in flight per pass, until each crosses a body
+    panel, passes the body, leaves sideways or stalls.
 
-    Returns hit flag, wrap coordinate and point of impact, closest approach and the number of drops that did not
-    finish within ``max_steps`` steps. Crossings are tested exactly on each step segment for drops within
+    Returns hit flag, wrap coordinate and point of impact, closest approach and the number of drops still in
+    flight after ``max_steps`` steps. Crossings are tested exactly on each step segment for drops within
     2 step lengths + ``near_pad`` of the body.
     """
     bx = fp[0]
     by = fp[1]
     m = y0.shape[0]
+    x = np.full(m, x_release)
+    y = y0.copy()
+    u = np.ones(m)
+    v = np.full(m, v_release)
+    elapsed = np.zeros(m)
     hit = np.zeros(m, dtype=np.bool_)
     s_hit = np.full(m, np.nan)
     xh = np.full(m, np.nan)
     yh = np.full(m, np.nan)
     closest = np.full(m, np.inf)
-    unfinished = 0
-    for k in range(m):
-        x, y, u, v = x_release, y0[k], 1.0, v_release
-        elapsed = 0.0
-        done = False
-        for _ in range(max_steps):
-            xn, yn, un, vn, d, h = _rk4_step(x, y, u, v, fp, K, re_inf, grav, law, step_factor, min_step, max_step,
-                                             tlr, tcd)
+    flying = np.arange(m)  # indices of the drops in flight, compacted after every pass
+    n_fly = m
+    for _ in range(max_steps):
+        if n_fly == 0:
+            break
+        kept = 0
+        for i in range(n_fly):
+            k = flying[i]
+            xn, yn, un, vn, d, h = _rk4_step(x[k], y[k], u[k], v[k], fp, K, re_inf, grav, law, step_factor,
+                                             min_step, max_step, tlr, tcd)
             if d < closest[k]:
                 closest[k] = d
-            if d < 2.0 * np.sqrt((xn - x) ** 2 + (yn - y) ** 2) + near_pad:
-                j, fr = _first_crossing(x, y, xn, yn, bx, by)
+            if d < 2.0 * np.sqrt((xn - x[k]) ** 2 + (yn - y[k]) ** 2) + near_pad:
+                j, fr = _first_crossing(x[k], y[k], xn, yn, bx, by)
                 if j >= 0:
                     hit[k] = True
                     s_hit[k] = wrap[j] + fr * (wrap[j + 1] - wrap[j])
                     xh[k] = bx[j] + fr * (bx[j + 1] - bx[j])
                     yh[k] = by[j] + fr * (by[j + 1] - by[j])
-                    done = True
-                    break
-            x, y, u, v = xn, yn, un, vn
-            elapsed += h
-            if elapsed > t_stall or x > xmax or abs(y - ycen) > y_out:
-                done = True
-                break
-        if not done:
-            unfinished += 1
+                    continue
+            x[k], y[k], u[k], v[k] = xn, yn, un, vn
+            elapsed[k] += h
+            if elapsed[k] > t_stall or xn > xmax or abs(yn - ycen) > y_out:
+                continue
+            flying[kept] = k
+            kept += 1
+        n_fly = kept
+    unfinished = n_fly
     return hit, s_hit, xh, yh, closest, unfinished
 
 
