@@ -300,6 +300,8 @@ def irt_section(ref: Path, out: Path, jobs: int, quick: bool) -> tuple[str, dict
     for af in sorted({r.airfoil for r in ok}):
         by_af[af] = summarise([r for r in ok if r.airfoil == af]).get("all", {})
     okdf = df[df.status == "ok"]
+    signed = 100 * (okdf.sim_max_thickness - okdf.exp_max_thickness) / okdf.t_max_ref
+    signed_by_af = {af: float(v) for af, v in signed.groupby(okdf.airfoil).median().items()}
     fig, ax = plt.subplots(1, 2, figsize=(11, 5))
     for regime, mk in (("rime", "o"), ("glaze", "^")):
         g = okdf[okdf.regime == regime]
@@ -335,30 +337,33 @@ def irt_section(ref: Path, out: Path, jobs: int, quick: bool) -> tuple[str, dict
         "(tapered model / separate chord file), so they are reported separately.", "",
         "Regime: \"rime\" = step-1 stagnation freezing fraction n0 >= 0.7 (`validation.RIME_N0`; no run of this "
         "database reaches n0 = 1 at the stagnation line), \"glaze\" below.", "",
-        "Not met: the ~11 % goal. Changed in this revision: the HTC of the stagnation CV was a one-CV spike "
-        "(~2x its neighbours; 611 W/m^2 K on LEWICE 3.2 example case 1 against its htc.dat's 319) because the "
-        "edge-speed filter ran over |Vt| and filled in its zero; the signed speed is filtered now and that CV is "
-        "in linear stagnation flow (327 W/m^2 K). The spike set n0 and the roughness: case 1 n0 0.25 -> 0.16, and "
-        "the 15 GLC305 runs it pushed to n0 = 1 (the former rime group) are at 0.72-0.96. All 120 runs: "
-        "thickness 14.5 -> 13.9 %, limits 3.47 -> 3.27 % c; 13 of those 15 runs improved, but the group's median "
-        "is set by run 073102 (19.3 -> 23.9 %).", "",
-        "Tried and not kept (full sweeps): the turbulent momentum thickness of THEORY.md §6 as printed (laminar "
-        "theta at transition plus growth from zero): it puts case 1's upper turbulent HTC peak where htc.dat has "
-        "it (1450 vs 1457 W/m^2 K at s/c 0.0206 vs 0.0202; 1679 at 0.0147 otherwise) and case 1's final max "
-        "thickness from 0.0192 to 0.0171 c (LEWICE 0.0140), but glaze runs get worse (14.0 -> 16.4 %). "
-        "LEWICE's film rule (runback limited to rho_l V_e/2, excess held in the CV) does not bind at these "
-        "conditions (only below a ~9 nm film). Spreading the ice mass over 0/3/6 panels and finer panelling "
-        "change case 1 by < 2 %.", "",
-        "Diagnosis of what remains: (1) the medians mix errors of opposite sign: GLC305 is over-predicted "
-        "(+17..+19 % signed), 23014MOD (-9 %) and 4415MOD (-15 %) under-predicted (their tracings are the "
-        "misaligned ones), so thinning alone cannot reach 11 % on all runs; (2) runback piles up behind the "
-        "upper transition step after step (run 080105: one CV gets 1.5-1.8 times the per-step t_max every "
-        "step, and the ridge grows along its own normal); (3) at matching HTC LEWICE keeps 10-35 % more ice "
-        "forward on case 1 step 1, and its upper ice ends by s = 0.014 c, so less water reaches the transition: "
-        "most likely LEWICE 3.2's transient conduction term, whose form the sources do not print (not "
-        "implemented).", "",
+        f"Goal (~11 %): {'met' if summ['all']['median_max_thickness_error_pct_tmax'] <= 11.0 else 'not met'} "
+        f"({summ['all']['median_max_thickness_error_pct_tmax']:.1f} % over all runs). Changed in this revision: "
+        "the boundary-layer edge speed is filtered at the scale of the ice features away from the stagnation "
+        "point (Gaussian over 0.007 c of wrap, blended in with the distance from stagnation; "
+        "`solver.EDGE_FILTER_C`). With the raw panel speed the HTC collapsed in the pockets between ice lobes "
+        "(down to ~0 W/m^2 K) and peaked on the flanks of a horn, so runback froze on the flanks and lobes and "
+        "fingers grew step after step (run 080206: a 0.05 c finger; the IRT shape is compact). The width is "
+        "calibrated on LEWICE's own output, not on the tunnel: it minimises the rms HTC difference to LEWICE "
+        "3.2's htc.dat over the six steps of example case 1 (relative rms 0.215 mean; 0.35 unfiltered) and then "
+        "reproduces the case's growth history (section 5). Before it: all runs 13.9 %, rime 23.9 %, glaze "
+        "13.6 %, limits 3.27 % c.", "",
+        "Tried and not kept (full sweeps, before this revision): the turbulent momentum thickness of THEORY.md §6 "
+        "as printed (laminar theta at transition plus growth from zero) matches case 1's step-1 HTC peak "
+        "(1450 vs 1457 W/m^2 K) but thins every run, and the under-predicted airfoils get worse (glaze 14.0 -> "
+        "16.4 %); a uniform 15 % lower turbulent HTC does the same; a filter without the stagnation blend "
+        "shifted the zero of the filtered speed off the stagnation point (a 607 W/m^2 K spike next to a ~0 one). "
+        "LEWICE's film rule (runback limited to rho_l V_e/2) does not bind at these conditions. Spreading the "
+        "ice mass over 0/3/6 panels and finer panelling change case 1 by < 2 %.", "",
+        "What remains: the medians mix errors of opposite sign, by airfoil (signed median in % of t_max): "
+        + "; ".join(f"{af} {v:+.1f}" for af, v in signed_by_af.items()) +
+        ". The two under-predicted airfoils are the ones whose tracings are flagged as misaligned with their "
+        "geometry (a misaligned tracing adds its offset to the measured thickness), so thinning or thickening "
+        "alone cannot bring every airfoil to 11 %. LEWICE 3.2's transient conduction term (form not printed in "
+        "the sources) and the runback-bead shedding rule (Weber number undefined) are not implemented.", "",
         "![irt](irt_scatter.png)", ""]
-    return "\n".join(md), {"all": summ, "aligned": summ_rel, "by_airfoil": by_af, "n_failed": int(len(failed))}
+    return "\n".join(md), {"all": summ, "aligned": summ_rel, "by_airfoil": by_af,
+                           "signed_thickness_error_by_airfoil": signed_by_af, "n_failed": int(len(failed))}
 
 
 def lewice_examples_section(ref: Path, out: Path) -> tuple[str, dict]:
@@ -475,7 +480,8 @@ def main() -> None:
             "L&B's Table I), trajectories released where the "
             "flow is within 0.1 % of V_inf, limits by multisection to 1e-5 c, beta = dy0/ds; Smith-Spalding laminar "
             "HTC, LEWICE 2.0 roughness (ks from the stagnation freezing fraction) and transition, Kays-Crawford rough "
-            "turbulent HTC; Messinger balance by assumed states with runback, evaporation, kinetic heating; "
+            "turbulent HTC on an edge speed filtered over 0.007 c away from the stagnation point; Messinger balance "
+            "by assumed states with runback, evaporation, kinetic heating; "
             "area-conserving normal growth, rho_ice = 917 kg/m^3, LEWICE automatic step count. Details and sources "
             "in the module docstrings of `workbench/icing/accretion/`.", ""]
     (args.out / "README.md").write_text("\n".join(head + parts))

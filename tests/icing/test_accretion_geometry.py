@@ -51,3 +51,19 @@ def test_shape_metrics_of_an_offset_layer():
     m = geo.shape_metrics(x, y, xg, yg, threshold=1e-3)
     assert m.max_thickness == pytest.approx(0.004, rel=0.15)
     assert m.upper_limit == pytest.approx(0.05, abs=0.01) and m.lower_limit == pytest.approx(-0.05, abs=0.01)
+
+
+def test_smooth_along_wrap_keeps_linear_trends_and_removes_short_features():
+    rng = np.random.default_rng(3)
+    ds = rng.uniform(0.5e-3, 2e-3, 2000)  # uneven panels: the width is a wrap length, not a panel count
+    s = np.cumsum(ds) - 0.5 * ds
+    trend = 1.0 + 2.0 * s
+    bump = np.where(np.abs(s - 1.0) < 0.002, 1.0, 0.0)  # a 4e-3-wide feature
+    out = geo.smooth_along_wrap(trend + bump, ds, 0.007)
+    inner = (s > 0.1) & (s < s[-1] - 0.1)
+    far = inner & (np.abs(s - 1.0) > 0.05)
+    assert np.max(np.abs(out[far] - trend[far])) < 1e-4  # linear part kept (to the quadrature error) away from the ends
+    assert np.max(out[inner] - trend[inner]) < 0.3  # the feature is spread over ~sigma
+    # area under the feature is kept (the filter is a weighted mean, not a cut)
+    assert np.sum((out - trend)[inner] * ds[inner]) == pytest.approx(np.sum(bump * ds), rel=0.02)
+    assert geo.smooth_along_wrap(trend, ds, 0.0) is trend

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from workbench.icing.accretion import geometry as geo
-from workbench.icing.accretion.solver import (ConditionsWarning, IcingConditions, SolverSettings, automatic_steps,
-                                              run_accretion)
+from workbench.icing.accretion.geometry import naca4_symmetric
+from workbench.icing.accretion.solver import (EDGE_FILTER_C, ConditionsWarning, IcingConditions, SolverSettings,
+                                              automatic_steps, run_accretion)
 
 COLD = IcingConditions(chord_m=0.5334, aoa_deg=0.0, vinf=102.8, lwc_gm3=0.55, tinf_k=243.0, pinf_pa=1e5,
                        time_s=60.0, drop_um=(20.0,), drop_fraction=(1.0,))
@@ -109,3 +110,19 @@ def test_langmuir_d_matches_lewice_sample_bins():
     assert c.mvd_um == pytest.approx(20.0, rel=0.05)
     with pytest.raises(ValueError):
         langmuir("F", 20.0)
+
+
+def test_edge_filter_keeps_the_stagnation_flow():
+    """The ice-feature edge-speed filter (EDGE_FILTER_C) must not change the stagnation HTC, n0 or ks."""
+    x, y = naca4_symmetric(0.12, 200)
+    cond = IcingConditions(chord_m=0.9, aoa_deg=4.0, vinf=90.0, lwc_gm3=0.5, tinf_k=263.0, pinf_pa=95000.0,
+                           time_s=60.0)
+    runs = {f: run_accretion(x, y, cond, SolverSettings(n_steps=1, auto_steps=False, edge_filter_c=f))
+            for f in (0.0, EDGE_FILTER_C)}
+    raw, filt = runs[0.0].steps[0], runs[EDGE_FILTER_C].steps[0]
+    assert filt.n0 == pytest.approx(raw.n0, rel=0.01) and filt.ks_m == pytest.approx(raw.ks_m, rel=0.01)
+    wrap = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(raw.x), np.diff(raw.y)))])
+    d = 0.5 * (wrap[1:] + wrap[:-1]) - raw.stag_s
+    near = np.abs(d) < 0.1 * EDGE_FILTER_C
+    assert np.allclose(filt.htc[near], raw.htc[near], rtol=0.02)
+    assert not np.allclose(filt.htc, raw.htc, rtol=1e-3)  # it does act farther out

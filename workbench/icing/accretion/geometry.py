@@ -99,6 +99,20 @@ def smooth_periodic(v: NDArray[np.float64], half_width: int) -> NDArray[np.float
     return out
 
 
+def smooth_along_wrap(v: NDArray[np.float64], ds: NDArray[np.float64], sigma: float) -> NDArray[np.float64]:
+    """Gaussian filter of panel values over the wrap distance (std. dev. ``sigma``, same unit as ``ds``).
+
+    Each panel value becomes the ds-weighted Gaussian mean of the panel values around it, so the width is a
+    length on the surface, independent of the local panel size. Not periodic: the trailing edge (where the
+    wrap starts and ends) is not filtered across, and the weights are renormalised at the two ends.
+    """
+    if sigma <= 0.0:
+        return v
+    sm = np.cumsum(ds) - 0.5 * ds
+    w = np.exp(-0.5 * ((sm[:, None] - sm[None, :]) / sigma) ** 2) * ds[None, :]
+    return (w @ v) / w.sum(axis=1)
+
+
 def node_normals(x: NDArray[np.float64], y: NDArray[np.float64], half_width: int = 0
                  ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Outward unit normals at the nodes: bisector of the adjacent panel normals (length-weighted and

@@ -4,7 +4,7 @@ Source
 ------
 LEWICE's overall algorithm (THEORY.md §1; AIAA-97-0050 module list; CR-1999-208690): per time step
 (1) re-panel at DSMN, (2) Hess-Smith potential flow, compressible edge velocities, (3) droplet trajectories
-per drop-size bin and beta = sum FLWC_i beta_i, (4) integral BL HTC with roughness, (5) Messinger balance
+per drop-size bin and beta = sum FLWC_i beta_i, (4) integral BL HTC with roughness (edge speed filtered at the ice-feature scale, ``EDGE_FILTER_C``), (5) Messinger balance
 from the stagnation CV outwards, (6) ice growth normal to the surface, Delta = m_ice dt / rho_ice.
 Automatic step count (ITIMFL = 1, CR-1999-208690 eq. 2): N = ceil(LWC V t / (c rho_ice 0.01)) with LWC in
 g/m^3 and rho_ice = 9.17e5 g/m^3 (at least IFLO steps); equal step lengths. Ice density 917 kg/m^3 (LEWICE).
@@ -42,6 +42,21 @@ class ConditionsWarning(UserWarning):
 
 VALIDATED = {"chord_m": (0.35, 2.0), "aoa_deg": (-4.0, 7.0), "vinf": (56.0, 146.0), "lwc_gm3": (0.31, 1.8),
              "tinf_k": (241.0, 273.15), "time_s": (0.0, 2700.0)}
+
+
+# Edge-speed filter of the boundary layer [R, calibrated to LEWICE's own output]: on an iced surface the panel
+# edge speed has dips and peaks at the scale of the ice features (pockets between lobes, the flanks of a horn)
+# that LEWICE's heat transfer does not show; computed with the raw speed, the HTC collapses in the pockets and
+# peaks on the flanks, runback water freezes at the flanks and the lobes grow step after step. LEWICE 3.2's
+# htc.dat of example case 1 (GLC305, 6 steps) is smooth at every step. A Gaussian filter of the signed edge
+# speed over sigma = 0.007 c of wrap distance, blended in with weight 1 - exp(-(d/sigma)^2/2) at distance d
+# from the stagnation point (so that the stagnation flow, n0 and ks stay those of the resolved surface),
+# minimises the rms HTC difference to that htc.dat over the six steps (relative rms 0.215 mean; 0.231 at
+# 0.005 c, 0.220 at 0.01 c, 0.35 unfiltered) and reproduces LEWICE's growth history of the case (max
+# thickness / c after steps 1-6: 0.0019 0.0039 0.0063 0.0087 0.0114 0.0141 against 0.0019 0.0040 0.0065
+# 0.0089 0.0115 0.0140; 0.0021 ... 0.0191 unfiltered). Measured after calibration on the 120 IRT runs: see
+# reports/validation/accretion/README.md section 4.
+EDGE_FILTER_C = 0.007
 
 
 @dataclass(frozen=True)
@@ -98,6 +113,9 @@ class SolverSettings:
 
     n_steps : IFLO; auto_steps : ITIMFL = 1 (use max(IFLO, automatic count)); dsmn : DSMN (chord units);
     npl : NPL trajectories for beta (at least 12); ice_density : kg/m^3.
+    smooth_panels : half width (panels) of the binomial filters on the edge speed and on the ice mass per CV.
+    edge_filter_c : standard deviation (chord units) of the Gaussian wrap-distance filter of the BL edge speed
+        away from the stagnation point (0 = off); see :data:`EDGE_FILTER_C`.
     """
 
     n_steps: int = 1
@@ -110,6 +128,7 @@ class SolverSettings:
     drag_law: str = "langmuir_blodgett"
     limit_tol: float = 1e-5
     smooth_panels: int = 3
+    edge_filter_c: float = EDGE_FILTER_C
 
 
 def automatic_steps(c: IcingConditions, ice_density: float = pr.RHO_ICE) -> int:
@@ -265,6 +284,12 @@ def run_accretion(x: NDArray[np.float64], y: NDArray[np.float64], cond: IcingCon
         # (filtering |Vt| made the stagnation CV's HTC a one-CV spike of ~2x its neighbours: 611 W/m^2K on LEWICE
         # 3.2 example case 1 against htc.dat's 319; 327 with the signed filter)
         ue = np.abs(geo.smooth_periodic(np.sign(sol.vt) * es.ve, settings.smooth_panels)) * vinf
+        # ... and the ice-feature scale away from the stagnation point (EDGE_FILTER_C)
+        if settings.edge_filter_c > 0.0:
+            sig = settings.edge_filter_c
+            ue_f = np.abs(geo.smooth_along_wrap(np.sign(sol.vt) * es.ve, sol.length, sig)) * vinf
+            wgt = 1.0 - np.exp(-0.5 * ((sm - s_stag) / sig) ** 2)
+            ue = (1.0 - wgt) * ue + wgt * ue_f
         te = es.te * tinf
         pe = es.pe * pinf
         rho_e = pe / (pr.R_AIR * te)

@@ -10,6 +10,7 @@ Sources (THEORY.md section numbers; tags as there)
 * Turbulent rough-wall HTC (§6, Kays & Crawford [R/S]): St = (Cf/2) / [Pr_t + sqrt(Cf/2)/St_k],
   St_k = 1.92 Re_k^-0.45 Pr^-0.8, Cf/2 = 0.1681 / ln(864 theta/ks + 2.568)^2, turbulent theta =
   0.036 nu^0.2 Ue^-3.29 (int Ue^3.86 ds)^0.8 continued from the laminar theta at transition.
+* Edge speed: the caller's (``solver`` filters it at the ice-feature scale away from stagnation, EDGE_FILTER_C).
 * Stagnation CV: the CV holding the stagnation point is in linear stagnation flow, Ue = (dUe/ds) s with the
   gradient from the next CV, on both sides (with the solver's signed edge-speed filter this puts the
   stagnation HTC of LEWICE 3.2 example case 1 at 327 W/m^2K against htc.dat's 319).
