@@ -84,6 +84,22 @@ def _canonical(obj: Any) -> Any:
     return repr(obj)
 
 
+def source_version(*packages: Any) -> str:
+    """A cache version from the source of the given modules/packages (SHA-256 over their ``.py`` files).
+
+    Pass it as ``cache_version`` so that a change of the code a task runs never reuses results cached
+    by the previous code.
+    """
+    h = hashlib.sha256()
+    for pkg in packages:
+        root = Path(pkg.__file__)
+        files = sorted(root.parent.rglob("*.py")) if root.name == "__init__.py" else [root]
+        for f in files:
+            h.update(str(f.relative_to(root.parent)).encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
 def task_key(func: Callable[..., Any], kwargs: dict[str, Any], cache_version: str = "1") -> str:
     """SHA-256 over the function's qualified name, the cache version and the canonical arguments."""
     payload = json.dumps(

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from workbench.sweep import SweepError, failures, run_sweep
+from workbench.sweep import SweepError, failures, run_sweep, source_version
 
 CALLS_FILE = "calls.txt"
 
@@ -61,3 +61,23 @@ def test_dask_local_cluster(tmp_path: Path) -> None:
     log = str(tmp_path / CALLS_FILE)
     res = run_sweep(square_and_log, [{"x": 4.0, "log": log}, {"x": -4.0, "log": log}], executor="dask", scheduler="local", progress=False)
     assert res[0].value == 16.0 and res[1].status == "failed"
+
+
+def test_source_version_changes_with_the_code(tmp_path: Path) -> None:
+    import importlib
+    import sys
+
+    pkg = tmp_path / "fakepkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "model.py").write_text("K = 1\n")
+    sys.path.insert(0, str(tmp_path))
+    try:
+        mod = importlib.import_module("fakepkg")
+        v1 = source_version(mod)
+        assert source_version(mod) == v1
+        (pkg / "model.py").write_text("K = 2\n")
+        assert source_version(mod) != v1
+    finally:
+        sys.path.remove(str(tmp_path))
+        sys.modules.pop("fakepkg", None)

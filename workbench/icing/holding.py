@@ -39,7 +39,7 @@ from workbench.databank.io import save_databank
 from workbench.databank.model import Databank
 from workbench.jsonio import dumps
 from workbench.seed.avl_sweeps import wing_surface_name
-from workbench.sweep import failures, run_sweep
+from workbench.sweep import failures, run_sweep, source_version
 from workbench.trim import trimmed_lift_curve
 
 HOLD_TIME_S = 45 * 60.0
@@ -254,7 +254,7 @@ def run_study(ac: Aircraft, db: Databank, out_dir: Path, *, scenarios: Sequence[
     xt = [{"airfoil": s["airfoil"], "cl": s["cl"], "re": s["reynolds"], "mach": float(p["air"].mach)}
           for p in plan for s in p["stations"]]
     xr = run_sweep(section_alpha_task, xt, executor=executor if executor != "dask" else "process", max_workers=workers,
-                   cache_dir=cache / "xfoil", desc="XFOIL cl->alpha")
+                   cache_dir=cache / "xfoil", desc="XFOIL cl->alpha", cache_version=source_version(xfoil_io))
     k = 0
     for p in plan:
         for s in p["stations"]:
@@ -277,8 +277,12 @@ def run_study(ac: Aircraft, db: Databank, out_dir: Path, *, scenarios: Sequence[
                           "pinf_pa": float(air.pressure_pa), "mvd_um": atm.mvd_um, "time_s": time_s,
                           "out_dir": str(folder)})
             where.append(s)
+    import lewice_io
+    from workbench.icing import accretion
+
     ar = run_sweep(accretion_task, tasks, executor=executor, scheduler=scheduler, max_workers=workers,
-                   cache_dir=cache / "accretion", desc="ice accretion (45 min)")
+                   cache_dir=cache / "accretion", desc="ice accretion (45 min)",
+                   cache_version=source_version(accretion, lewice_io))
     for s, r in zip(where, ar):
         s["accretion"] = {"status": "ok", **r.value["summary"]} if r.ok else {"status": "failed", "error": r.error}
         s["_shape"] = (np.asarray(r.value["final_x"]), np.asarray(r.value["final_y"])) if r.ok else None
