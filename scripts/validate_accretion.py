@@ -348,11 +348,13 @@ def irt_section(ref: Path, out: Path, jobs: int, quick: bool) -> tuple[str, dict
         "3.2's htc.dat over the six steps of example case 1 (relative rms 0.215 mean; 0.35 unfiltered) and then "
         "reproduces the case's growth history (section 5). Before it: all runs 13.9 %, rime 23.9 %, glaze "
         "13.6 %, limits 3.27 % c.", "",
-        "Tried and not kept (full sweeps, before this revision): the turbulent momentum thickness of THEORY.md §6 "
+        "Tried and not kept: the turbulent momentum thickness of THEORY.md §6 "
         "as printed (laminar theta at transition plus growth from zero) matches case 1's step-1 HTC peak "
         "(1450 vs 1457 W/m^2 K) but thins every run, and the under-predicted airfoils get worse (glaze 14.0 -> "
-        "16.4 %); a uniform 15 % lower turbulent HTC does the same; a filter without the stagnation blend "
-        "shifted the zero of the filtered speed off the stagnation point (a 607 W/m^2 K spike next to a ~0 one). "
+        "16.4 %); a uniform 15 % lower turbulent HTC does the same (30-run subset: 13.6 -> 16.9 %). The same "
+        "filter without the stagnation blend gave 12.6 % on all 120 runs, but only by moving the zero of the "
+        "filtered speed off the stagnation point (a 607 W/m^2 K spike next to a ~0 one, n0 0.16 -> 0.25 on "
+        "case 1): wrong at the stagnation line, not kept. "
         "LEWICE's film rule (runback limited to rho_l V_e/2) does not bind at these conditions. Spreading the "
         "ice mass over 0/3/6 panels and finer panelling change case 1 by < 2 %.", "",
         "What remains: the medians mix errors of opposite sign, by airfoil (signed median in % of t_max): "
@@ -415,6 +417,15 @@ def lewice_examples_section(ref: Path, out: Path) -> tuple[str, dict]:
     md += ["", "Case 1 (GLC305, IRT run 072501 conditions, 6 steps), chord units:", "",
            "| shape | max thickness | upper limit | lower limit | area (int t ds) |", "|---|---|---|---|---|"]
     md += [f"| {k} | {v.max_thickness:.4f} | {v.upper_limit:.4f} | {v.lower_limit:.4f} | {v.area:.2e} |" for k, v in m.items()]
+    # case 2: the same conditions with a Langmuir D distribution (7 bins), full run against LEWICE's final shape
+    res2, _ = run_case(src / "case2.inp", src / "case2.xyd")
+    fin2 = lewice_io.read_output(ref / "lewice" / "samples" / "results_csv" / "case2" / "ice1.dat.csv").blocks[-1]
+    m2 = {name: geo.shape_metrics(res2.clean_x, res2.clean_y, x, y, 5e-4) for name, (x, y) in {
+        "workbench": (res2.final_x, res2.final_y), "LEWICE 3.2": (fin2[:, 0], fin2[:, 1])}.items()}
+    md += ["", "Case 2 (the same run with Langmuir D drops, 6 steps):", "",
+           "| shape | max thickness | upper limit | lower limit | area (int t ds) |", "|---|---|---|---|---|"]
+    md += [f"| {k} | {v.max_thickness:.4f} | {v.upper_limit:.4f} | {v.lower_limit:.4f} | {v.area:.2e} |"
+           for k, v in m2.items()]
     # growth history: max thickness after each step, ours vs the LEWICE 3.2 blocks of ice1.dat (same 6 steps)
     ours_t = []
     for k in range(len(res.steps)):
@@ -432,6 +443,7 @@ def lewice_examples_section(ref: Path, out: Path) -> tuple[str, dict]:
            f"{float(str(bm6.iloc[0]).split()[0]) if len(bm6) else float('nan'):.3f} at step 6.", ""]
     md += ["", "![case1](case1_shapes.png)", ""]
     return "\n".join(md), {"beta_max": rows, "case1": {k: v.__dict__ for k, v in m.items()},
+                           "case2": {k: v.__dict__ for k, v in m2.items()},
                            "case1_history": {"workbench": ours_t, "lewice32": lew_t}}
 
 
