@@ -31,6 +31,7 @@ from typing import Any, Sequence
 import numpy as np
 
 import avl_io
+import lewice_io
 import xfoil_io
 from workbench import atmosphere
 from workbench.aircraft import Aircraft
@@ -238,6 +239,8 @@ def run_study(ac: Aircraft, db: Databank, out_dir: Path, *, scenarios: Sequence[
               executor: str = "process", scheduler: str | None = None, workers: int | None = None,
               cache_dir: Path | None = None, time_s: float = HOLD_TIME_S) -> dict[str, Any]:
     """The whole chain (module docstring); writes ``holding.json``, the shapes and the iced databank."""
+    from workbench.icing import accretion  # the solver's source versions the accretion cache
+
     out_dir.mkdir(parents=True, exist_ok=True)
     cache = cache_dir or out_dir / ".cache"
     eta = tuple(np.linspace(0.1, 0.75, n_stations))
@@ -277,9 +280,6 @@ def run_study(ac: Aircraft, db: Databank, out_dir: Path, *, scenarios: Sequence[
                           "pinf_pa": float(air.pressure_pa), "mvd_um": atm.mvd_um, "time_s": time_s,
                           "out_dir": str(folder)})
             where.append(s)
-    import lewice_io
-    from workbench.icing import accretion
-
     ar = run_sweep(accretion_task, tasks, executor=executor, scheduler=scheduler, max_workers=workers,
                    cache_dir=cache / "accretion", desc="ice accretion (45 min)",
                    cache_version=source_version(accretion, lewice_io))

@@ -108,7 +108,7 @@ def terminal_slip(p: DropletParams) -> float:
 
 
 @numba.njit(cache=True)
-def _first_crossing(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
+def _segment_crossing(x0, y0, x1, y1, bx, by):  # pragma: no cover - numba
     """First crossing of the step segment (x0, y0)-(x1, y1) with the body polygon: (panel index or -1, fraction)."""
     n = bx.shape[0] - 1
     dx = x1 - x0
@@ -212,7 +212,7 @@ def _integrate_drops(x_release, y0, v_release, fp, K, re_inf, grav, law, step_fa
             if d < closest[k]:
                 closest[k] = d
             if d < 2.0 * np.sqrt((xn - x[k]) ** 2 + (yn - y[k]) ** 2) + near_pad:
-                j, fr = _first_crossing(x[k], y[k], xn, yn, bx, by)
+                j, fr = _segment_crossing(x[k], y[k], xn, yn, bx, by)
                 if j >= 0:
                     hit[k] = True
                     s_hit[k] = wrap[j] + fr * (wrap[j + 1] - wrap[j])
