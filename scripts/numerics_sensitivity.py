@@ -19,15 +19,14 @@ from pathlib import Path
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
-AIRFOILS = ("23014MOD", "4415MOD", "GLC305", "LTHS", "NACA0012", "NACA0015", "NLF414")
 
 
 def _geometry_for(shapes: Path, run: str) -> Path | None:
     """The airfoil geometry of a NUMERICS input: the airfoil folder that holds the same base run."""
     base = run.split("-")[0]
-    for af in AIRFOILS:
-        if (shapes / af / f"{base}.INP").is_file():
-            return shapes / "GEOMETRY" / f"{af}.XYD"
+    for adir in sorted(p for p in shapes.iterdir() if p.is_dir() and p.name not in ("GEOMETRY", "NUMERICS")):
+        if (adir / f"{base}.INP").is_file():
+            return shapes / "GEOMETRY" / f"{adir.name}.XYD"
     return None
 
 

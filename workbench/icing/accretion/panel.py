@@ -152,11 +152,10 @@ class FieldPanels:
 
     @classmethod
     def of(cls, sol: PanelSolution) -> "FieldPanels":
-        dx, dy = np.diff(sol.x), np.diff(sol.y)
-        ln = np.hypot(dx, dy)
+        ln = sol.length
         return cls(np.ascontiguousarray(sol.x, dtype=float), np.ascontiguousarray(sol.y, dtype=float),
-                   dx / ln, dy / ln, ln, (FAR_FIELD * ln) ** 2, 0.5 * (sol.x[:-1] + sol.x[1:]),
-                   0.5 * (sol.y[:-1] + sol.y[1:]), np.asarray(sol.q, dtype=float) / TWO_PI, sol.gamma / TWO_PI)
+                   np.diff(sol.x) / ln, np.diff(sol.y) / ln, ln, (FAR_FIELD * ln) ** 2, sol.xm, sol.ym,
+                   np.asarray(sol.q, dtype=float) / TWO_PI, sol.gamma / TWO_PI)
 
     def args(self) -> tuple:
         """Positional arguments of :func:`vel_point` after the field point."""

@@ -284,11 +284,12 @@ def run_accretion(x: NDArray[np.float64], y: NDArray[np.float64], cond: IcingCon
         # signed speed is filtered, so that the filter does not fill in the zero of |Vt| at the stagnation point
         # (filtering |Vt| made the stagnation CV's HTC a one-CV spike of ~2x its neighbours: 611 W/m^2K on LEWICE
         # 3.2 example case 1 against htc.dat's 319; 327 with the signed filter)
-        ue = np.abs(geo.smooth_periodic(np.sign(sol.vt) * es.ve, settings.smooth_panels)) * vinf
+        ve_signed = np.sign(sol.vt) * es.ve
+        ue = np.abs(geo.smooth_periodic(ve_signed, settings.smooth_panels)) * vinf
         # ... and the ice-feature scale away from the stagnation point (EDGE_FILTER_C)
         if settings.edge_filter_c > 0.0:
             sig = settings.edge_filter_c
-            ue_f = np.abs(geo.smooth_along_wrap(np.sign(sol.vt) * es.ve, sol.length, sig)) * vinf
+            ue_f = np.abs(geo.smooth_along_wrap(ve_signed, sol.length, sig)) * vinf
             wgt = 1.0 - np.exp(-0.5 * ((sm - s_stag) / sig) ** 2)
             ue = (1.0 - wgt) * ue + wgt * ue_f
         te = es.te * tinf
