@@ -67,8 +67,7 @@ def summary_dict(result: AccretionResult) -> dict[str, Any]:
                          "upper_s_over_c": s["upper_icing_limit_s_over_c"]},
         "s_max_ice_thickness_over_c": s["s_max_ice_thickness_over_c"],
         "n_steps": s["n_steps"],
-        "water_budget": {k: s[k] for k in ("water_caught_kg_per_m", "water_frozen_fraction",
-                                            "water_evaporated_fraction", "water_shed_at_trailing_edges_fraction")},
+        "water_budget": result.water_budget(),
         "wrap_origin": "hilite (most upstream clean point), upper surface positive",
     }
 
